@@ -1,0 +1,15 @@
+//! The court: ITF geometry and named regions with line calls, the net with its real height
+//! profile, surfaces, and the bounce.
+
+mod bounce;
+mod geometry;
+mod net;
+mod surface;
+
+pub use bounce::bounce;
+pub use geometry::{
+    Area, Rect, Region, ServiceBox, Side, DOUBLES_HALF_WIDTH, HALF_LENGTH, SERVICE_LINE,
+    SINGLES_HALF_WIDTH,
+};
+pub use net::Net;
+pub use surface::Surface;

@@ -1,0 +1,87 @@
+//! The net: 0.914 m at the centre strap, 1.07 m at the posts, with a parabolic sag between.
+
+use crate::error::{positive, Error, Result};
+
+/// The net's height profile across the court (`x`, m). Beyond the posts there is no net.
+///
+/// Sag: the cord hangs as a parabola from its supports (posts, or singles sticks) to the
+/// centre strap, `h(x) = h_c + (h_s − h_c)·(x / x_s)²`, a good approximation of the shallow
+/// catenary of a tensioned cord. With singles sticks the cord is held at post height from
+/// each stick out to its post.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Net {
+    /// Height at the centre strap, m (ITF: 0.914).
+    pub centre_height: f64,
+    /// Height at the posts (and singles sticks), m (ITF: 1.07).
+    pub post_height: f64,
+    /// Distance of each post from the centre line, m (ITF: 10.97/2 + 0.914 = 6.399).
+    pub post_x: f64,
+    /// `Some(x)`: singles sticks at `±x` (ITF: 8.23/2 + 0.914 = 5.029); `None`: doubles net.
+    pub singles_sticks: Option<f64>,
+}
+
+impl Default for Net {
+    fn default() -> Self {
+        Net::doubles()
+    }
+}
+
+impl Net {
+    /// A doubles net: supported by the posts only.
+    pub fn doubles() -> Net {
+        Net {
+            centre_height: 0.914,
+            post_height: 1.07,
+            post_x: 6.399,
+            singles_sticks: None,
+        }
+    }
+
+    /// A singles net: singles sticks 0.914 m outside the singles sidelines.
+    pub fn singles() -> Net {
+        Net {
+            singles_sticks: Some(5.029),
+            ..Net::doubles()
+        }
+    }
+
+    /// A flat net of height `h` across the posts, as the paper's model has it.
+    pub fn flat(h: f64) -> Net {
+        Net {
+            centre_height: h,
+            post_height: h,
+            ..Net::doubles()
+        }
+    }
+
+    /// Checks heights and positions (positive, finite; sticks inside the posts).
+    pub fn validate(&self) -> Result<()> {
+        positive("net.centre_height", self.centre_height)?;
+        positive("net.post_height", self.post_height)?;
+        positive("net.post_x", self.post_x)?;
+        if let Some(s) = self.singles_sticks {
+            positive("net.singles_sticks", s)?;
+            if s > self.post_x {
+                return Err(Error::Geometry {
+                    field: "net.singles_sticks",
+                    reason: "the singles sticks must stand inside the posts",
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Height of the top of the net (m) at `x` (m); 0 beyond the posts.
+    pub fn height_at(&self, x: f64) -> f64 {
+        let ax = crate::math::abs(x);
+        if ax > self.post_x {
+            return 0.0;
+        }
+        let span = self.singles_sticks.unwrap_or(self.post_x);
+        if ax >= span {
+            return self.post_height;
+        }
+        let u = ax / span;
+        self.centre_height + (self.post_height - self.centre_height) * u * u
+    }
+}

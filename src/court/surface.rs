@@ -1,0 +1,77 @@
+//! Court surfaces: the constants of the bounce.
+
+use crate::error::{between, Result};
+
+/// Bounce constants of a court surface (see [`crate::court::bounce`]).
+///
+/// The presets are calibrated so that the ITF court pace test (ITF CS 01/02: 30 m/s at 16°,
+/// negligible spin), run in the simulation, puts each in its ITF category: clay slow
+/// (CPR < 30), hard medium (35–39), grass fast (≥ 45). The tests run that test.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Surface {
+    /// Normal coefficient of restitution `e_y` in `[0, 1]`: `v_y,out = −e_y·v_y,in`.
+    pub restitution: f64,
+    /// Coulomb friction coefficient `μ` in `[0, 2]` between ball and court.
+    pub friction: f64,
+    /// Tangential restitution `e_x` in `[0, 1]` of the contact point's slip when the ball
+    /// grips (0: the contact point comes to rest; typical 0–0.1).
+    pub tangential_restitution: f64,
+}
+
+impl Default for Surface {
+    fn default() -> Self {
+        Surface::hard()
+    }
+}
+
+impl Surface {
+    /// A hard court (acrylic): ITF medium pace.
+    pub fn hard() -> Surface {
+        Surface {
+            restitution: 0.77,
+            friction: 0.62,
+            tangential_restitution: 0.0,
+        }
+    }
+
+    /// A clay court: high, slow bounce; ITF slow.
+    pub fn clay() -> Surface {
+        Surface {
+            restitution: 0.82,
+            friction: 0.9,
+            tangential_restitution: 0.0,
+        }
+    }
+
+    /// A grass court: low, skidding bounce; ITF fast.
+    pub fn grass() -> Surface {
+        Surface {
+            restitution: 0.71,
+            friction: 0.5,
+            tangential_restitution: 0.0,
+        }
+    }
+
+    /// The preset with this lower-case name (`"hard"`, `"clay"`, `"grass"`).
+    pub fn preset(name: &str) -> Option<Surface> {
+        match name {
+            "hard" => Some(Surface::hard()),
+            "clay" => Some(Surface::clay()),
+            "grass" => Some(Surface::grass()),
+            _ => None,
+        }
+    }
+
+    /// Checks every constant against its range.
+    pub fn validate(&self) -> Result<()> {
+        between("surface.restitution", self.restitution, 0.0, 1.0)?;
+        between("surface.friction", self.friction, 0.0, 2.0)?;
+        between(
+            "surface.tangential_restitution",
+            self.tangential_restitution,
+            0.0,
+            1.0,
+        )?;
+        Ok(())
+    }
+}

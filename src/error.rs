@@ -1,0 +1,164 @@
+//! Typed errors. Bad input never panics: it comes back as an [`Error`] that names the field
+//! and the constraint it broke.
+
+use core::fmt;
+
+/// The constraint a rejected value failed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Expected {
+    /// A finite number (not NaN, not ±∞).
+    Finite,
+    /// A finite number greater than zero.
+    Positive,
+    /// A finite number greater than or equal to zero.
+    NonNegative,
+    /// A finite number in the closed range `[min, max]`.
+    Between(f64, f64),
+    /// A whole number of at least one.
+    AtLeastOne,
+}
+
+impl fmt::Display for Expected {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Expected::Finite => write!(f, "a finite number"),
+            Expected::Positive => write!(f, "a finite number > 0"),
+            Expected::NonNegative => write!(f, "a finite number >= 0"),
+            Expected::Between(lo, hi) => write!(f, "a finite number in [{lo}, {hi}]"),
+            Expected::AtLeastOne => write!(f, "a whole number >= 1"),
+        }
+    }
+}
+
+/// Every way a spinshot call can refuse its input or fail.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Error {
+    /// A number broke its constraint: `field` names it (e.g. `ball.radius`).
+    Invalid {
+        /// Dotted name of the offending field.
+        field: &'static str,
+        /// The value received.
+        value: f64,
+        /// What was expected.
+        expected: Expected,
+    },
+    /// A `[min, max]` pair with `min > max`.
+    InvertedBounds {
+        /// Name of the bounds (e.g. `bounds.speed`).
+        field: &'static str,
+        /// Lower bound received.
+        min: f64,
+        /// Upper bound received.
+        max: f64,
+    },
+    /// A request that is well-formed but geometrically impossible (e.g. a target on the
+    /// hitter's own side of the net); `reason` says which.
+    Geometry {
+        /// Name of the offending field.
+        field: &'static str,
+        /// What is wrong, in words.
+        reason: &'static str,
+    },
+    /// The integration produced a non-finite state (NaN or ±∞): the configuration is outside
+    /// what the model can integrate (e.g. a step far too large for the drag).
+    NonFiniteState {
+        /// Flight time (s) at which the state stopped being finite.
+        time: f64,
+    },
+    /// An identifier that names nothing (e.g. a removed ball).
+    UnknownId {
+        /// What kind of thing was looked up.
+        kind: &'static str,
+        /// The identifier.
+        id: u32,
+    },
+    /// A name that is not one of the accepted choices (bindings: `integrator: "rk5"`).
+    UnknownName {
+        /// Name of the field.
+        field: &'static str,
+        /// The accepted choices, comma separated.
+        choices: &'static str,
+    },
+}
+
+/// `Result` with this crate's [`Error`].
+pub type Result<T> = core::result::Result<T, Error>;
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Invalid {
+                field,
+                value,
+                expected,
+            } => write!(f, "`{field}` must be {expected} (got {value})"),
+            Error::InvertedBounds { field, min, max } => {
+                write!(f, "`{field}` bounds are inverted: min {min} > max {max}")
+            }
+            Error::Geometry { field, reason } => write!(f, "`{field}`: {reason}"),
+            Error::NonFiniteState { time } => write!(
+                f,
+                "the flight state became non-finite at t = {time} s (step too large for the model?)"
+            ),
+            Error::UnknownId { kind, id } => write!(f, "no {kind} with id {id}"),
+            Error::UnknownName { field, choices } => {
+                write!(f, "`{field}` must be one of: {choices}")
+            }
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for Error {}
+
+/// Returns `value` if it is finite, else an [`Error::Invalid`] naming `field`.
+pub fn finite(field: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::Invalid {
+            field,
+            value,
+            expected: Expected::Finite,
+        })
+    }
+}
+
+/// Returns `value` if it is finite and `> 0`, else an [`Error::Invalid`] naming `field`.
+pub fn positive(field: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::Invalid {
+            field,
+            value,
+            expected: Expected::Positive,
+        })
+    }
+}
+
+/// Returns `value` if it is finite and `>= 0`, else an [`Error::Invalid`] naming `field`.
+pub fn non_negative(field: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::Invalid {
+            field,
+            value,
+            expected: Expected::NonNegative,
+        })
+    }
+}
+
+/// Returns `value` if it is finite and in `[min, max]`, else an [`Error::Invalid`].
+pub fn between(field: &'static str, value: f64, min: f64, max: f64) -> Result<f64> {
+    if value.is_finite() && value >= min && value <= max {
+        Ok(value)
+    } else {
+        Err(Error::Invalid {
+            field,
+            value,
+            expected: Expected::Between(min, max),
+        })
+    }
+}

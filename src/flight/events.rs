@@ -1,0 +1,127 @@
+//! Events located inside a step, not at its ends.
+//!
+//! Between two step states the position is the cubic Hermite interpolant of the end positions
+//! and velocities. A crossing (ground contact, net plane) is the root of one coordinate of
+//! that cubic, solved to machine precision. Because the root moves smoothly with the launch
+//! parameters (and the interpolant is C¹ across step boundaries), the landing distance,
+//! height at the net and flight time are smooth functions of the launch: the aim solvers
+//! differentiate them. Quantising them to whole steps would make them staircases.
+
+use super::BallState;
+use glam::DVec3;
+
+/// The motion over one step of length `h`, as a cubic Hermite curve.
+#[derive(Clone, Copy, Debug)]
+pub struct Segment {
+    /// State at the start of the step.
+    pub start: BallState,
+    /// State at the end of the step.
+    pub end: BallState,
+    /// Step length, s.
+    pub h: f64,
+}
+
+/// Which coordinate a crossing is sought on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axis {
+    /// Height.
+    Y,
+    /// Along the court.
+    Z,
+}
+
+impl Segment {
+    fn coeffs(&self, axis: Axis) -> [f64; 4] {
+        let pick = |v: DVec3| match axis {
+            Axis::Y => v.y,
+            Axis::Z => v.z,
+        };
+        let (p0, p1) = (pick(self.start.pos), pick(self.end.pos));
+        let (m0, m1) = (pick(self.start.vel) * self.h, pick(self.end.vel) * self.h);
+        // Power basis of the Hermite cubic p(θ), θ ∈ [0, 1].
+        [
+            p0,
+            m0,
+            3.0 * (p1 - p0) - 2.0 * m0 - m1,
+            2.0 * (p0 - p1) + m0 + m1,
+        ]
+    }
+
+    /// Position at fraction `theta` ∈ [0, 1] of the step.
+    pub fn position(&self, theta: f64) -> DVec3 {
+        let t = theta;
+        let t2 = t * t;
+        let t3 = t2 * t;
+        let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
+        let h10 = t3 - 2.0 * t2 + t;
+        let h01 = -2.0 * t3 + 3.0 * t2;
+        let h11 = t3 - t2;
+        self.start.pos * h00
+            + self.start.vel * (h10 * self.h)
+            + self.end.pos * h01
+            + self.end.vel * (h11 * self.h)
+    }
+
+    /// Velocity (derivative of the cubic) at fraction `theta` of the step, m/s.
+    pub fn velocity(&self, theta: f64) -> DVec3 {
+        let t = theta;
+        let t2 = t * t;
+        let d00 = 6.0 * t2 - 6.0 * t;
+        let d10 = 3.0 * t2 - 4.0 * t + 1.0;
+        let d01 = -6.0 * t2 + 6.0 * t;
+        let d11 = 3.0 * t2 - 2.0 * t;
+        (self.start.pos * d00 + self.end.pos * d01) / self.h
+            + self.start.vel * d10
+            + self.end.vel * d11
+    }
+
+    /// The fraction of the step at which coordinate `axis` first reaches `level` moving in
+    /// the direction `end − start`, if the ends lie on opposite sides (the end may touch).
+    pub fn crossing(&self, axis: Axis, level: f64) -> Option<f64> {
+        let c = self.coeffs(axis);
+        let f0 = c[0] - level;
+        let f1 = c[0] + c[1] + c[2] + c[3] - level;
+        if f0 == 0.0 || !((f0 > 0.0 && f1 <= 0.0) || (f0 < 0.0 && f1 >= 0.0)) {
+            return None;
+        }
+        Some(bracketed_root([f0, c[1], c[2], c[3]], f0 > 0.0))
+    }
+}
+
+/// Root in `[0, 1]` of `c0 + c1θ + c2θ² + c3θ³`, which is positive at 0 when `falling`
+/// (negative otherwise) and has the other sign (or zero) at 1. Newton's method safeguarded by
+/// bisection; at most 60 iterations.
+fn bracketed_root(c: [f64; 4], falling: bool) -> f64 {
+    let eval = |t: f64| {
+        let f = c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+        let df = c[1] + t * (2.0 * c[2] + t * 3.0 * c[3]);
+        (if falling { f } else { -f }, if falling { df } else { -df })
+    };
+    // Invariant: g(lo) > 0 >= g(hi), where g is the sign-normalised polynomial.
+    let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+    let g0 = eval(0.0).0;
+    let g1 = eval(1.0).0;
+    let mut t = if g0 - g1 > 0.0 { g0 / (g0 - g1) } else { 0.5 };
+    for _ in 0..60 {
+        let (g, dg) = eval(t);
+        if g == 0.0 {
+            return t;
+        }
+        if g > 0.0 {
+            lo = t;
+        } else {
+            hi = t;
+        }
+        let newton = t - g / dg;
+        let next = if dg != 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if crate::math::abs(next - t) <= 1e-15 || hi - lo <= 1e-15 {
+            return next;
+        }
+        t = next;
+    }
+    t
+}

@@ -1,0 +1,87 @@
+//! Flying a launch to its first ground contact.
+
+use super::{Axis, BallState, Flight};
+use crate::error::Result;
+use glam::DVec3;
+
+/// Where and when the ball's centre crossed the net plane `z = 0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NetPass {
+    /// Time after launch, s.
+    pub time: f64,
+    /// Position of the ball's centre in the plane (its `y` is the paper's `ȳ_net`), m.
+    pub point: DVec3,
+}
+
+/// The first ground contact of a flight: the ball touches the court when its centre is one
+/// radius above it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Landing {
+    /// Flight time to the contact (the paper's `τ̄`), s.
+    pub time: f64,
+    /// Contact point on the court (`y = 0`), m.
+    pub point: DVec3,
+    /// Ball state at the contact (centre at `y = radius`).
+    pub state: BallState,
+    /// First crossing of the net plane before the contact, if any.
+    pub net: Option<NetPass>,
+    /// Integration steps taken.
+    pub steps: u32,
+}
+
+impl Landing {
+    /// Horizontal distance from `origin` to the contact point, m (the paper's `x̄`).
+    pub fn distance_from(&self, origin: DVec3) -> f64 {
+        let d = self.point - origin;
+        crate::math::sqrt(d.x * d.x + d.z * d.z)
+    }
+}
+
+impl Flight {
+    /// Flies `start` (no contacts: the net is not an obstacle here) until the centre comes
+    /// down to one radius above the court. `None` if it is still in the air after the step
+    /// limit ([`Flight::step_limit`]).
+    ///
+    /// Uses exactly the steps [`crate::sim::Simulation`] takes for a ball launched with the
+    /// same state, so the landing is the one the simulation will produce, bit for bit.
+    pub fn fly_to_ground(&self, start: &BallState) -> Result<Option<Landing>> {
+        let h = self.step();
+        let r = self.radius();
+        let mut s = *start;
+        let mut net = None;
+        for i in 0..self.step_limit() {
+            let t = i as f64 * h;
+            let seg = self.segment(&s, h, t)?;
+            let ground = seg.crossing(Axis::Y, r);
+            if net.is_none() {
+                if let Some(th) = seg.crossing(Axis::Z, 0.0) {
+                    // A net-plane crossing after the contact within this step does not count.
+                    if ground.is_none_or(|g| th <= g) {
+                        net = Some(NetPass {
+                            time: t + th * h,
+                            point: seg.position(th),
+                        });
+                    }
+                }
+            }
+            if let Some(th) = ground {
+                let mut pos = seg.position(th);
+                pos.y = r;
+                let state = BallState {
+                    pos,
+                    vel: seg.velocity(th),
+                    spin: s.spin,
+                };
+                return Ok(Some(Landing {
+                    time: t + th * h,
+                    point: DVec3::new(pos.x, 0.0, pos.z),
+                    state,
+                    net,
+                    steps: i + 1,
+                }));
+            }
+            s = seg.end;
+        }
+        Ok(None)
+    }
+}

@@ -1,0 +1,120 @@
+//! Flight: the state, the integrators, in-step events, and flying a launch to its first
+//! ground contact (the paper's implicit functions `x̄`, `ȳ_net`, `τ̄`).
+
+mod events;
+mod integrator;
+mod landing;
+mod launch;
+mod state;
+
+pub use events::{Axis, Segment};
+pub use integrator::Integrator;
+pub use landing::{Landing, NetPass};
+pub use launch::Launch;
+pub use state::BallState;
+
+use crate::error::{between, positive, Error, Expected, Result};
+use crate::model::{Forces, Physics};
+
+/// Default internal step: 1/120 s. Heun at this step stays within a fraction of a millimetre
+/// of a high-accuracy reference over a rally shot (see the tests against SciPy).
+pub const DEFAULT_STEP: f64 = 1.0 / 120.0;
+
+/// How a flight is integrated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlightConfig {
+    /// Ball, air and gravity.
+    pub physics: Physics,
+    /// The one-step method (default Heun, as in the paper).
+    pub integrator: Integrator,
+    /// Fixed internal step in s, in `(0, 0.1]` (default [`DEFAULT_STEP`]).
+    pub step: f64,
+    /// Longest flight integrated, in s, in `(0, 600]` (default 30).
+    pub max_time: f64,
+    /// Most steps taken by one flight, `>= 1` (default 100 000).
+    pub max_steps: u32,
+}
+
+impl Default for FlightConfig {
+    fn default() -> Self {
+        FlightConfig {
+            physics: Physics::default(),
+            integrator: Integrator::Heun,
+            step: DEFAULT_STEP,
+            max_time: 30.0,
+            max_steps: 100_000,
+        }
+    }
+}
+
+impl FlightConfig {
+    /// Validates the configuration and returns the ready-to-run [`Flight`].
+    pub fn build(&self) -> Result<Flight> {
+        let forces = self.physics.forces()?;
+        between("step", self.step, f64::MIN_POSITIVE, 0.1)?;
+        positive("max_time", self.max_time)?;
+        between("max_time", self.max_time, 0.0, 600.0)?;
+        if self.max_steps == 0 {
+            return Err(Error::Invalid {
+                field: "max_steps",
+                value: 0.0,
+                expected: Expected::AtLeastOne,
+            });
+        }
+        Ok(Flight {
+            forces,
+            config: *self,
+        })
+    }
+}
+
+/// A validated [`FlightConfig`] with its precomputed force constants.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Flight {
+    forces: Forces,
+    config: FlightConfig,
+}
+
+impl Flight {
+    /// The configuration this flight was built from.
+    pub fn config(&self) -> &FlightConfig {
+        &self.config
+    }
+
+    /// The force constants.
+    pub fn forces(&self) -> &Forces {
+        &self.forces
+    }
+
+    /// Internal step, s.
+    pub fn step(&self) -> f64 {
+        self.config.step
+    }
+
+    /// Ball radius, m.
+    pub fn radius(&self) -> f64 {
+        self.forces.radius()
+    }
+
+    /// Most steps one flight may take: the smaller of `max_steps` and `max_time / step`.
+    pub fn step_limit(&self) -> u32 {
+        let by_time = libm::ceil(self.config.max_time / self.config.step);
+        if by_time < self.config.max_steps as f64 {
+            by_time as u32
+        } else {
+            self.config.max_steps
+        }
+    }
+
+    /// One step of length `h` from `s`, as a [`Segment`] for event location.
+    ///
+    /// Returns [`Error::NonFiniteState`] (with `time` = `t + h`) if the result is not finite.
+    #[inline]
+    pub fn segment(&self, s: &BallState, h: f64, t: f64) -> Result<Segment> {
+        let end = self.config.integrator.step(&self.forces, s, h);
+        if !end.is_finite() {
+            return Err(Error::NonFiniteState { time: t + h });
+        }
+        Ok(Segment { start: *s, end, h })
+    }
+}

@@ -1,0 +1,92 @@
+//! Drag and lift coefficients as functions of the spin parameter `S = |ω|·r / v`.
+//!
+//! The paper (after R. Cross) gives the lift coefficient, eq. (3): `C_l = 1 / (2 + v/(|ω| r))`.
+//! Its printed eq. (4) for the spin-dependent drag is garbled: read literally,
+//! `0.55 · 1/(22.5 + 4.2 (v/|ω|r)^2.5)` would make drag vanish as spin goes to zero, against
+//! the paper's own text ("C_d can rise by about 50%") and `C_d = 0.55` at `ω = 0`. We
+//! implement the additive form used across the literature (Cross's rounding of Stepanek 1988),
+//! with the `-0.4` power over the whole bracket:
+//!
+//! `C_d = 0.55 + [22.5 + 4.2 · (v/(|ω| r))^2.5]^(-0.4)`,
+//!
+//! continuous at `ω = 0` (the bracket term vanishes) and tending to 0.838 (+52 %) at very high
+//! spin. [`AeroModel::Stepanek`] offers the unrounded fit.
+
+use crate::math;
+
+/// Which fit of the drag and lift coefficients to use.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum AeroModel {
+    /// The paper's coefficients (Cross's rounding): `C_d = 0.55 + [22.5 + 4.2 x^2.5]^(-0.4)`,
+    /// `C_l = 1/(2 + x)`, with `x = v/(|ω| r)`.
+    #[default]
+    Cross,
+    /// Stepanek's unrounded fit (Cross, Sports Engineering 3, 2000, appendix):
+    /// `C_d = 0.508 + [22.503 + 4.196 x^2.5]^(-0.4)`, `C_l = 1/(2.022 + 0.981 x)`.
+    Stepanek,
+}
+
+/// The constants of one fit: `C_d = d0 + [d1 + d2·x^2.5]^(-0.4)`, `C_l = 1/(l0 + l1·x)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Fit {
+    pub d0: f64,
+    pub d1: f64,
+    pub d2: f64,
+    pub l0: f64,
+    pub l1: f64,
+}
+
+impl AeroModel {
+    pub(crate) fn fit(self) -> Fit {
+        match self {
+            AeroModel::Cross => Fit {
+                d0: 0.55,
+                d1: 22.5,
+                d2: 4.2,
+                l0: 2.0,
+                l1: 1.0,
+            },
+            AeroModel::Stepanek => Fit {
+                d0: 0.508,
+                d1: 22.503,
+                d2: 4.196,
+                l0: 2.022,
+                l1: 0.981,
+            },
+        }
+    }
+
+    /// Drag coefficient for speed `v` (m/s) and surface speed `|ω|·r` (m/s), both `>= 0`.
+    pub fn drag_coefficient(self, v: f64, surface_speed: f64) -> f64 {
+        self.fit().drag(v, surface_speed)
+    }
+
+    /// Lift (Magnus) coefficient for speed `v` (m/s) and surface speed `|ω|·r` (m/s).
+    pub fn lift_coefficient(self, v: f64, surface_speed: f64) -> f64 {
+        let f = self.fit();
+        if surface_speed == 0.0 {
+            return 0.0;
+        }
+        surface_speed / (f.l0 * surface_speed + f.l1 * v)
+    }
+}
+
+impl Fit {
+    /// `C_d(v, |ω|r)`. Written in `s = |ω|r/v = 1/x` so that it is finite and continuous at
+    /// zero spin: `[d1 + d2·s^-2.5]^-0.4 = s·[d1·s^2.5 + d2]^-0.4`.
+    #[inline]
+    pub fn drag(&self, v: f64, surface_speed: f64) -> f64 {
+        if surface_speed == 0.0 || v == 0.0 {
+            // No spin: the bracket term is exactly 0. No speed: the limit x → 0 is d1^-0.4.
+            return if surface_speed == 0.0 {
+                self.d0
+            } else {
+                self.d0 + math::pow(self.d1, -0.4)
+            };
+        }
+        let s = surface_speed / v;
+        // s^2.5 = s²·√s: exact operations, no second pow.
+        let s25 = s * s * math::sqrt(s);
+        self.d0 + s * math::pow(self.d1 * s25 + self.d2, -0.4)
+    }
+}

@@ -1,0 +1,85 @@
+//! The acceleration of the ball in flight: gravity, quadratic drag and Magnus lift, paper
+//! eqs. (1)–(5), in 3-D.
+
+use super::{coefficients::Fit, Physics};
+use glam::DVec3;
+
+/// Precomputed constants of the flight equations; built by [`Physics::forces`].
+///
+/// Per unit mass, with `k = ρ·π·r²/(2m)` (paper, below eq. 5; its second `k_m` is a misprint
+/// for `k_d = C_d·k`):
+/// - drag (eq. 1): `a_d = −k·C_d·|v|·v`
+/// - Magnus (eq. 2): `a_m = k·C_l·|v|²·(ω̂ × v̂)`, perpendicular to `v`
+/// - gravity: `(0, −g, 0)`.
+///
+/// With the paper's `C_l = |ω|r / (2|ω|r + v)` the Magnus term becomes
+/// `k·r·|v| / (2|ω|r + |v|) · (ω × v)`, which is the form of eq. (5) and is continuous at
+/// `ω = 0`. In the paper's 2-D case (`ω` along `ŷ × v̂_horizontal`, topspin `ω > 0`) it
+/// reproduces eq. (5) term for term.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Forces {
+    k: f64,
+    radius: f64,
+    gravity: f64,
+    fit: Fit,
+}
+
+impl Forces {
+    pub(crate) fn new(p: &Physics) -> Self {
+        let r = p.ball.radius;
+        Forces {
+            k: p.air_density * core::f64::consts::PI * r * r / (2.0 * p.ball.mass),
+            radius: r,
+            gravity: p.gravity,
+            fit: p.aero.fit(),
+        }
+    }
+
+    /// `k = ρπr²/(2m)` in 1/m.
+    pub fn k(&self) -> f64 {
+        self.k
+    }
+
+    /// Ball radius in m.
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// Gravitational acceleration in m/s².
+    pub fn gravity(&self) -> f64 {
+        self.gravity
+    }
+
+    /// Drag acceleration (m/s²) at velocity `vel` (m/s) with spin `spin` (rad/s).
+    pub fn drag(&self, vel: DVec3, spin: DVec3) -> DVec3 {
+        let speed = vel.length();
+        let cd = self.fit.drag(speed, spin.length() * self.radius);
+        vel * (-self.k * cd * speed)
+    }
+
+    /// Magnus acceleration (m/s²) at velocity `vel` (m/s) with spin `spin` (rad/s).
+    pub fn magnus(&self, vel: DVec3, spin: DVec3) -> DVec3 {
+        let speed = vel.length();
+        let surface = spin.length() * self.radius;
+        let denom = self.fit.l0 * surface + self.fit.l1 * speed;
+        if denom == 0.0 {
+            return DVec3::ZERO;
+        }
+        spin.cross(vel) * (self.k * self.radius * speed / denom)
+    }
+
+    /// Total acceleration (m/s²): gravity + drag + Magnus. Depends only on velocity and spin.
+    #[inline]
+    pub fn accel(&self, vel: DVec3, spin: DVec3) -> DVec3 {
+        let speed = vel.length();
+        let surface = spin.length() * self.radius;
+        let cd = self.fit.drag(speed, surface);
+        let denom = self.fit.l0 * surface + self.fit.l1 * speed;
+        let mut a = vel * (-self.k * cd * speed);
+        if denom > 0.0 && surface > 0.0 {
+            a += spin.cross(vel) * (self.k * self.radius * speed / denom);
+        }
+        a.y -= self.gravity;
+        a
+    }
+}

@@ -1,0 +1,79 @@
+//! The ball-in-air model of the paper's section 2: parameters ([`Physics`]), aerodynamic
+//! coefficients ([`AeroModel`]) and the resulting acceleration ([`Forces`]).
+//!
+//! Axes, used across the crate: `y` is up; the court lies in the `x–z` plane, centred on the
+//! origin, with its length along `z` and the net in the plane `z = 0`. Units are SI: metres,
+//! seconds, kilograms, radians and rad/s.
+
+mod coefficients;
+mod forces;
+
+pub use coefficients::AeroModel;
+pub use forces::Forces;
+
+use crate::error::{positive, Result};
+
+/// The ball: ITF type 2 defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ball {
+    /// Radius in m (default 0.0335; ITF types 1 and 2: 0.0327–0.0343).
+    pub radius: f64,
+    /// Mass in kg (default 0.0577; ITF: 0.0560–0.0594).
+    pub mass: f64,
+    /// Moment of inertia as a fraction of `m·r²` (default 0.55, a thin-walled hollow ball);
+    /// used only by the bounce.
+    pub inertia_factor: f64,
+}
+
+impl Default for Ball {
+    fn default() -> Self {
+        Ball {
+            radius: 0.0335,
+            mass: 0.0577,
+            inertia_factor: 0.55,
+        }
+    }
+}
+
+/// Everything the flight equations depend on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Physics {
+    /// The ball.
+    pub ball: Ball,
+    /// Air density in kg/m³ (default 1.21, as in the paper; ISA sea level is 1.225).
+    pub air_density: f64,
+    /// Gravitational acceleration in m/s², pointing down `-y` (default 9.81).
+    pub gravity: f64,
+    /// Which drag and lift coefficient fit to use (default [`AeroModel::Cross`]).
+    pub aero: AeroModel,
+}
+
+impl Default for Physics {
+    fn default() -> Self {
+        Physics {
+            ball: Ball::default(),
+            air_density: 1.21,
+            gravity: 9.81,
+            aero: AeroModel::Cross,
+        }
+    }
+}
+
+impl Physics {
+    /// Checks every parameter (radius, mass, inertia factor, gravity positive and finite;
+    /// air density `>= 0`, where 0 is a vacuum) and returns the precomputed [`Forces`].
+    pub fn forces(&self) -> Result<Forces> {
+        self.validate()?;
+        Ok(Forces::new(self))
+    }
+
+    /// Checks every parameter; see [`Physics::forces`].
+    pub fn validate(&self) -> Result<()> {
+        positive("ball.radius", self.ball.radius)?;
+        positive("ball.mass", self.ball.mass)?;
+        positive("ball.inertia_factor", self.ball.inertia_factor)?;
+        crate::error::non_negative("air_density", self.air_density)?;
+        positive("gravity", self.gravity)?;
+        Ok(())
+    }
+}

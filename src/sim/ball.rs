@@ -1,0 +1,208 @@
+//! One ball in a [`super::Simulation`] and its internal step with in-step events.
+
+use super::events::{Call, Event, EventKind, OutReason};
+use super::SimConfig;
+use crate::court::{bounce, Area, Region, Side};
+use crate::error::Result;
+use crate::flight::{Axis, BallState, Flight};
+use alloc::vec::Vec;
+use glam::DVec3;
+
+/// Identifies a ball in a [`super::Simulation`]; never reused while the ball is in play.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct BallId(pub u32);
+
+/// Per-ball options at launch.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LaunchOptions {
+    /// The region the ball must land in, for line calls. `None`: the singles half across the
+    /// net from the launch point.
+    pub region: Option<Region>,
+}
+
+/// Most state-changing events (bounce, net) handled within one internal step.
+const MAX_CONTACTS_PER_STEP: usize = 4;
+/// Fraction of its speed along the net plane a ball keeps after running into the net.
+const NET_KEEP: f64 = 0.2;
+/// Fraction of its speed towards the net a ball keeps, reversed, after running into it.
+const NET_REBOUND: f64 = 0.1;
+
+#[derive(Clone, Debug)]
+pub(crate) struct Slot {
+    pub id: BallId,
+    pub prev: BallState,
+    pub state: BallState,
+    region: Region,
+    bounces: u32,
+    steps: u32,
+}
+
+impl Slot {
+    pub fn new(id: BallId, state: BallState, options: LaunchOptions) -> Slot {
+        let region = options
+            .region
+            .unwrap_or(Region::SinglesHalf(Side::of(state.pos.z).opposite()));
+        Slot {
+            id,
+            prev: state,
+            state,
+            region,
+            bounces: 0,
+            steps: 0,
+        }
+    }
+
+    /// One internal step from simulation time `t0`; pushes this step's events in order.
+    /// Returns whether the ball is still in play.
+    pub fn advance(
+        &mut self,
+        flight: &Flight,
+        config: &SimConfig,
+        t0: f64,
+        events: &mut Vec<Event>,
+    ) -> Result<bool> {
+        self.prev = self.state;
+        let h = flight.step();
+        let r = flight.radius();
+        let net = &config.net;
+        let mut s = self.state;
+        let mut elapsed = 0.0;
+        let mut push = |time: f64, point: DVec3, kind: EventKind| {
+            events.push(Event {
+                ball: self.id,
+                time,
+                point,
+                kind,
+            })
+        };
+        for _ in 0..MAX_CONTACTS_PER_STEP {
+            let rem = h - elapsed;
+            if rem <= 0.0 {
+                break;
+            }
+            let seg = flight.segment(&s, rem, t0 + elapsed)?;
+            let at = |th: f64| t0 + elapsed + th * rem;
+            let ground = if s.pos.y > r {
+                seg.crossing(Axis::Y, r)
+            } else {
+                None
+            };
+            // The ball's front reaches the net plane: centre one radius short of it.
+            let touch_level = if s.pos.z < -r {
+                Some(-r)
+            } else if s.pos.z > r {
+                Some(r)
+            } else {
+                None
+            };
+            let touch = touch_level.and_then(|lv| seg.crossing(Axis::Z, lv).map(|th| (th, lv)));
+            let mut net_hit = None;
+            let limit = ground.unwrap_or(f64::INFINITY);
+            if let Some((th, lv)) = touch {
+                let p = seg.position(th);
+                let top = net.height_at(p.x);
+                if th <= limit && crate::math::abs(p.x) <= net.post_x {
+                    if p.y < top {
+                        net_hit = Some((th, lv));
+                    } else if p.y < top + r {
+                        push(at(th), p, EventKind::NetCord);
+                    }
+                }
+            }
+            let contact = match (ground, net_hit) {
+                (Some(g), Some((n, _))) if n < g => net_hit.map(|(n, lv)| (n, Some(lv))),
+                (Some(g), _) => Some((g, None)),
+                (None, Some((n, lv))) => Some((n, Some(lv))),
+                (None, None) => None,
+            };
+            let limit = contact.map_or(f64::INFINITY, |c| c.0);
+            if let Some(th) = seg.crossing(Axis::Z, 0.0) {
+                if th <= limit {
+                    let p = seg.position(th);
+                    push(
+                        at(th),
+                        p,
+                        EventKind::NetCrossing {
+                            clearance: p.y - net.height_at(p.x),
+                        },
+                    );
+                }
+            }
+            let Some((th, net_level)) = contact else {
+                s = seg.end;
+                break;
+            };
+            let mut c = BallState {
+                pos: seg.position(th),
+                vel: seg.velocity(th),
+                spin: s.spin,
+            };
+            let when = at(th);
+            elapsed += th * rem;
+            if let Some(lv) = net_level {
+                c.pos.z = lv;
+                c.vel = DVec3::new(
+                    c.vel.x * NET_KEEP,
+                    c.vel.y.min(0.0) * NET_KEEP,
+                    -c.vel.z * NET_REBOUND,
+                );
+                c.spin *= NET_KEEP;
+                push(when, c.pos, EventKind::NetHit);
+                s = c;
+                continue;
+            }
+            c.pos.y = r;
+            let out = bounce(&config.surface, &config.flight.physics.ball, &c);
+            self.bounces += 1;
+            let point = DVec3::new(c.pos.x, 0.0, c.pos.z);
+            let call = Call {
+                region: self.region,
+                is_in: self.region.call(point.x, point.z, r),
+                area: Area::of(point.x, point.z),
+                first: self.bounces == 1,
+            };
+            push(
+                when,
+                point,
+                EventKind::Bounce {
+                    index: self.bounces,
+                    call,
+                    vel_in: c.vel,
+                    vel_out: out.vel,
+                },
+            );
+            s = out;
+            let reason = if out.vel.y < config.rest_speed {
+                Some(OutReason::AtRest)
+            } else if self.bounces >= config.max_bounces {
+                Some(OutReason::MaxBounces)
+            } else {
+                None
+            };
+            if let Some(reason) = reason {
+                push(when, point, EventKind::OutOfPlay { reason });
+                self.state = s;
+                return Ok(false);
+            }
+        }
+        self.state = s;
+        self.steps = self.steps.saturating_add(1);
+        let t_end = t0 + h;
+        let horizontal = DVec3::new(s.pos.x, 0.0, s.pos.z).length();
+        let reason = if s.pos.y < r {
+            // Sank below the surface within one step of a bounce: it no longer flies.
+            Some(OutReason::AtRest)
+        } else if horizontal > config.play_radius {
+            Some(OutReason::LeftPlayArea)
+        } else if self.steps >= flight.step_limit() {
+            Some(OutReason::TimeLimit)
+        } else {
+            None
+        };
+        if let Some(reason) = reason {
+            push(t_end, s.pos, EventKind::OutOfPlay { reason });
+            return Ok(false);
+        }
+        Ok(true)
+    }
+}

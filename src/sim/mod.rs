@@ -1,0 +1,286 @@
+//! The simulation a game steps every frame: any number of balls, advanced with a fixed
+//! internal step and an accumulator, so that the sequence of internal states is the same,
+//! bit for bit, whatever the frame pattern; rendering reads an interpolated state.
+//!
+//! Each internal step locates its events inside the step (net, bounce), applies them at their
+//! exact instant and finishes the step from there, so the ball stays on the step grid.
+
+mod ball;
+mod events;
+
+pub use ball::{BallId, LaunchOptions};
+pub use events::{Call, Event, EventKind, OutReason};
+
+use crate::court::{Net, Surface};
+use crate::error::{non_negative, positive, Error, Result};
+use crate::flight::{BallState, Flight, FlightConfig};
+use alloc::vec::Vec;
+use ball::Slot;
+
+/// Everything a [`Simulation`] is configured with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimConfig {
+    /// Ball, air, integrator, internal step, flight limits.
+    pub flight: FlightConfig,
+    /// Court surface for the bounce.
+    pub surface: Surface,
+    /// The net.
+    pub net: Net,
+    /// A ball is removed after this many bounces (default 12).
+    pub max_bounces: u32,
+    /// A ball whose rebound is slower than this vertically (m/s) is at rest and removed
+    /// (default 0.3).
+    pub rest_speed: f64,
+    /// Longest frame `dt` (s) one [`Simulation::step`] call simulates; the excess is dropped
+    /// so a paused tab does not make the next frame simulate minutes (default 0.25).
+    pub max_frame: f64,
+    /// A ball further than this from the court centre, horizontally (m), is removed
+    /// (default 40).
+    pub play_radius: f64,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        SimConfig {
+            flight: FlightConfig::default(),
+            surface: Surface::hard(),
+            net: Net::singles(),
+            max_bounces: 12,
+            rest_speed: 0.3,
+            max_frame: 0.25,
+            play_radius: 40.0,
+        }
+    }
+}
+
+/// A set of balls in flight over one court.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    config: SimConfig,
+    flight: Flight,
+    steps: u64,
+    accumulator: f64,
+    balls: Vec<Slot>,
+    events: Vec<Event>,
+    next_id: u32,
+}
+
+impl Simulation {
+    /// A simulation with a validated `config`.
+    pub fn new(config: SimConfig) -> Result<Simulation> {
+        let flight = config.flight.build()?;
+        config.surface.validate()?;
+        config.net.validate()?;
+        non_negative("rest_speed", config.rest_speed)?;
+        positive("max_frame", config.max_frame)?;
+        positive("play_radius", config.play_radius)?;
+        Ok(Simulation {
+            config,
+            flight,
+            steps: 0,
+            accumulator: 0.0,
+            balls: Vec::new(),
+            events: Vec::new(),
+            next_id: 1,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &SimConfig {
+        &self.config
+    }
+
+    /// The validated flight (forces, integrator, step).
+    pub fn flight(&self) -> &Flight {
+        &self.flight
+    }
+
+    /// Replaces the court surface (takes effect at the next contact).
+    pub fn set_surface(&mut self, surface: Surface) -> Result<()> {
+        surface.validate()?;
+        self.config.surface = surface;
+        Ok(())
+    }
+
+    /// Internal steps taken since creation.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Simulated time (s): internal steps × step.
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * self.flight.step()
+    }
+
+    /// Fraction of an internal step (in `[0, 1)`) by which the frame time runs ahead of the
+    /// last internal state: the blend for [`Simulation::interpolated`].
+    pub fn alpha(&self) -> f64 {
+        self.accumulator / self.flight.step()
+    }
+
+    /// Adds a ball with initial state `state`; it starts moving at the next internal step
+    /// (launches are aligned to the step grid, so its flight is independent of the frame
+    /// at which it was launched).
+    pub fn launch(&mut self, state: BallState, options: LaunchOptions) -> Result<BallId> {
+        if !state.is_finite() {
+            return Err(Error::Invalid {
+                field: "state",
+                value: f64::NAN,
+                expected: crate::Expected::Finite,
+            });
+        }
+        if state.pos.y < self.flight.radius() {
+            return Err(Error::Geometry {
+                field: "state.pos.y",
+                reason: "the ball's centre must be at least its radius above the court",
+            });
+        }
+        let id = BallId(self.next_id);
+        self.next_id = self.next_id.wrapping_add(1).max(1);
+        self.balls.push(Slot::new(id, state, options));
+        Ok(id)
+    }
+
+    /// Removes a ball; `false` if there was none with this id.
+    pub fn remove(&mut self, id: BallId) -> bool {
+        let before = self.balls.len();
+        self.balls.retain(|b| b.id != id);
+        before != self.balls.len()
+    }
+
+    /// Removes every ball.
+    pub fn clear(&mut self) {
+        self.balls.clear();
+    }
+
+    /// Ids of the balls in play, in launch order.
+    pub fn ids(&self) -> impl Iterator<Item = BallId> + '_ {
+        self.balls.iter().map(|b| b.id)
+    }
+
+    /// Number of balls in play.
+    pub fn len(&self) -> usize {
+        self.balls.len()
+    }
+
+    /// Whether no ball is in play.
+    pub fn is_empty(&self) -> bool {
+        self.balls.is_empty()
+    }
+
+    /// The last internal state of ball `id`.
+    pub fn state(&self, id: BallId) -> Option<BallState> {
+        self.slot(id).map(|b| b.state)
+    }
+
+    /// The state of ball `id` blended [`Simulation::alpha`] of the way from the previous
+    /// internal state to the last one, for rendering at frame time.
+    pub fn interpolated(&self, id: BallId) -> Option<BallState> {
+        let a = self.alpha();
+        self.slot(id).map(|b| b.prev.lerp(&b.state, a))
+    }
+
+    /// Calls `f` with each ball's id and interpolated state, in launch order.
+    pub fn for_each_interpolated(&self, mut f: impl FnMut(BallId, &BallState)) {
+        let a = self.alpha();
+        for b in &self.balls {
+            f(b.id, &b.prev.lerp(&b.state, a));
+        }
+    }
+
+    /// The events of the internal steps taken by the last [`Simulation::step`] (or
+    /// [`Simulation::tick`]) call, in order.
+    pub fn events(&self) -> &[Event] {
+        &self.events
+    }
+
+    /// Advances by a frame of `dt` seconds (`>= 0`, finite; at most `max_frame` is used):
+    /// takes as many fixed internal steps as the accumulated time allows. Returns the number
+    /// of internal steps taken. Events of these steps replace the previous ones.
+    pub fn step(&mut self, dt: f64) -> Result<u32> {
+        non_negative("dt", dt)?;
+        let dt = dt.min(self.config.max_frame);
+        self.events.clear();
+        self.accumulator += dt;
+        let h = self.flight.step();
+        let mut n = 0;
+        while self.accumulator >= h {
+            self.accumulator -= h;
+            self.advance()?;
+            n += 1;
+        }
+        Ok(n)
+    }
+
+    /// Takes exactly one internal step (events replace the previous ones).
+    pub fn tick(&mut self) -> Result<()> {
+        self.events.clear();
+        self.advance()
+    }
+
+    fn advance(&mut self) -> Result<()> {
+        let t0 = self.time();
+        let mut failure = None;
+        let (flight, config, events) = (&self.flight, &self.config, &mut self.events);
+        self.balls
+            .retain_mut(|b| match b.advance(flight, config, t0, events) {
+                Ok(alive) => alive,
+                Err(e) => {
+                    // A ball whose state went non-finite is removed; the error is reported.
+                    failure.get_or_insert(e);
+                    false
+                }
+            });
+        self.steps += 1;
+        match failure {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
+    }
+
+    /// Predicts ball `id`'s path without changing the simulation: its centre at every
+    /// internal step (and at each contact) from its last internal state until its
+    /// `bounces`-th bounce (0: until it leaves play), `horizon` seconds have passed, or it
+    /// leaves play. Returns the points and the events on the way.
+    pub fn predict(
+        &self,
+        id: BallId,
+        bounces: u32,
+        horizon: f64,
+    ) -> Result<(Vec<glam::DVec3>, Vec<Event>)> {
+        non_negative("horizon", horizon)?;
+        let mut b = self.slot(id).cloned().ok_or(Error::UnknownId {
+            kind: "ball",
+            id: id.0,
+        })?;
+        let h = self.flight.step();
+        let mut points = alloc::vec![b.state.pos];
+        let mut events = Vec::new();
+        let limit = self.flight.step_limit();
+        let mut k = 0u32;
+        while k < limit && (k as f64) * h < horizon {
+            let t0 = self.time() + k as f64 * h;
+            let before = events.len();
+            let alive = b.advance(&self.flight, &self.config, t0, &mut events)?;
+            for e in &events[before..] {
+                if matches!(e.kind, EventKind::Bounce { .. }) {
+                    points.push(e.point + glam::DVec3::Y * self.flight.radius());
+                }
+            }
+            points.push(b.state.pos);
+            k += 1;
+            let bounced = events
+                .iter()
+                .filter(|e| matches!(e.kind, EventKind::Bounce { .. }))
+                .count() as u32;
+            if !alive || (bounces > 0 && bounced >= bounces) {
+                break;
+            }
+        }
+        Ok((points, events))
+    }
+
+    fn slot(&self, id: BallId) -> Option<&Slot> {
+        self.balls.iter().find(|b| b.id == id)
+    }
+}

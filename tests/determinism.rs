@@ -1,0 +1,123 @@
+//! Frame-rate independence and the cross-target golden digest.
+
+#[macro_use]
+mod common;
+
+use spinshot::flight::{BallState, Launch};
+use spinshot::sim::{EventKind, LaunchOptions, SimConfig, Simulation};
+use spinshot::units::deg_to_rad;
+use spinshot::DVec3;
+
+fn shots() -> Vec<Launch> {
+    let mut rng = common::Rng(2026);
+    (0..12)
+        .map(|_| Launch {
+            origin: DVec3::new(
+                rng.range(-3.0, 3.0),
+                rng.range(0.5, 2.8),
+                rng.range(-12.5, -9.0),
+            ),
+            speed: rng.range(12.0, 50.0),
+            elevation: deg_to_rad(rng.range(-4.0, 30.0)),
+            azimuth: deg_to_rad(rng.range(-10.0, 10.0)),
+            spin: rng.range(-300.0, 600.0),
+            sidespin: rng.range(-100.0, 100.0),
+        })
+        .collect()
+}
+
+/// Every internal state of every ball and every bounce point, stepping with `frames`.
+fn run(frames: &mut dyn FnMut() -> f64) -> (Vec<(u64, u32, BallState)>, Vec<DVec3>) {
+    let mut sim = Simulation::new(SimConfig::default()).unwrap();
+    let r = sim.flight().radius();
+    for l in shots() {
+        sim.launch(l.state(r).unwrap(), LaunchOptions::default())
+            .unwrap();
+    }
+    let mut states = Vec::new();
+    let mut bounces = Vec::new();
+    let mut seen = 0u64;
+    while sim.time() < 4.0 {
+        sim.step(frames()).unwrap();
+        for e in sim.events() {
+            if let EventKind::Bounce { .. } = e.kind {
+                bounces.push(e.point);
+            }
+        }
+        if sim.steps() != seen {
+            seen = sim.steps();
+        }
+        for id in sim.ids().collect::<Vec<_>>() {
+            states.push((sim.steps(), id.0, sim.state(id).unwrap()));
+        }
+    }
+    // Keep one record per (step, ball): frames that took no step repeat the last one.
+    states.dedup_by_key(|(s, id, _)| (*s, *id));
+    (states, bounces)
+}
+
+/// Records keyed by internal step: compare at the steps both runs observed.
+fn by_step(states: &[(u64, u32, BallState)]) -> std::collections::BTreeMap<(u64, u32), BallState> {
+    states.iter().map(|(s, id, st)| ((*s, *id), *st)).collect()
+}
+
+spin_test! {
+    /// 30, 60, 144 Hz and random-jitter frames give bit-identical internal states and
+    /// bounce points.
+    fn frame_pattern_does_not_change_the_simulation() {
+        let mut f30 = || 1.0 / 30.0;
+        let (s30, b30) = run(&mut f30);
+        let mut f60 = || 1.0 / 60.0;
+        let (s60, b60) = run(&mut f60);
+        let mut f144 = || 1.0 / 144.0;
+        let (s144, b144) = run(&mut f144);
+        let mut rng = common::Rng(99);
+        let mut jitter = move || rng.range(0.0005, 0.05);
+        let (sj, bj) = run(&mut jitter);
+        assert!(b30.len() > 12, "{} bounces", b30.len());
+        for b in [&b60, &b144, &bj] {
+            assert_eq!(&b30, b, "bounce points differ");
+        }
+        let fine = by_step(&s144);
+        let mut compared = 0;
+        for other in [&s30, &s60, &sj] {
+            for (key, st) in by_step(other) {
+                if let Some(f) = fine.get(&key) {
+                    assert_eq!(f, &st, "state differs at {key:?}");
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared > 500, "compared {compared}");
+    }
+}
+
+spin_test! {
+    /// Golden digest of every internal state of a set of trajectories with bounces: the same
+    /// constant natively and on wasm (libm everywhere, no fused multiply-add).
+    fn golden_digest() {
+        let mut sim = Simulation::new(SimConfig::default()).unwrap();
+        let r = sim.flight().radius();
+        for l in shots() {
+            sim.launch(l.state(r).unwrap(), LaunchOptions::default()).unwrap();
+        }
+        let mut d = common::Digest::new();
+        for _ in 0..480 {
+            sim.tick().unwrap();
+            for id in sim.ids().collect::<Vec<_>>() {
+                let s = sim.state(id).unwrap();
+                d.add_vec(s.pos);
+                d.add_vec(s.vel);
+                d.add_vec(s.spin);
+            }
+            for e in sim.events() {
+                d.add(e.time);
+                d.add_vec(e.point);
+            }
+        }
+        assert_eq!(d.0, GOLDEN, "digest {:#018x}", d.0);
+    }
+}
+
+/// Regenerate only when the physics changes on purpose (the failing test prints the new value).
+const GOLDEN: u64 = 0xd5492af9e29c5de6;
