@@ -29,7 +29,7 @@ impl Surface {
     pub fn hard() -> Surface {
         Surface {
             restitution: 0.77,
-            friction: 0.62,
+            friction: 0.68,
             tangential_restitution: 0.0,
         }
     }
@@ -37,17 +37,17 @@ impl Surface {
     /// A clay court: high, slow bounce; ITF slow.
     pub fn clay() -> Surface {
         Surface {
-            restitution: 0.82,
+            restitution: 0.84,
             friction: 0.9,
-            tangential_restitution: 0.0,
+            tangential_restitution: 0.1,
         }
     }
 
     /// A grass court: low, skidding bounce; ITF fast.
     pub fn grass() -> Surface {
         Surface {
-            restitution: 0.71,
-            friction: 0.5,
+            restitution: 0.74,
+            friction: 0.6,
             tangential_restitution: 0.0,
         }
     }

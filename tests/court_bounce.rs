@@ -1,0 +1,337 @@
+//! Court, net and bounce behaviour (through the public simulation API).
+
+#[macro_use]
+mod common;
+
+use spinshot::court::{Area, Net, Region, ServiceBox, Side, Surface, HALF_LENGTH};
+use spinshot::flight::{BallState, Launch};
+use spinshot::sim::{Event, EventKind, LaunchOptions, OutReason, SimConfig, Simulation};
+use spinshot::units::deg_to_rad;
+use spinshot::DVec3;
+
+fn sim_on(surface: Surface) -> Simulation {
+    Simulation::new(SimConfig {
+        surface,
+        ..SimConfig::default()
+    })
+    .unwrap()
+}
+
+/// Runs the simulation until the ball leaves play (or `max_steps`), collecting events.
+fn run_ball(
+    sim: &mut Simulation,
+    state: BallState,
+    options: LaunchOptions,
+    max_steps: u32,
+) -> Vec<Event> {
+    let id = sim.launch(state, options).unwrap();
+    let mut out = Vec::new();
+    for _ in 0..max_steps {
+        sim.tick().unwrap();
+        out.extend_from_slice(sim.events());
+        if sim.state(id).is_none() {
+            break;
+        }
+    }
+    out
+}
+
+fn bounces(events: &[Event]) -> Vec<(Event, DVec3, DVec3)> {
+    events
+        .iter()
+        .filter_map(|e| match e.kind {
+            EventKind::Bounce {
+                vel_in, vel_out, ..
+            } => Some((*e, vel_in, vel_out)),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The ITF court pace test (CS 01/02) run in the simulation: 30 m/s at 16° to the surface,
+/// no spin; CPR from the simulated incident and rebound velocities.
+fn court_pace_rating(surface: Surface) -> f64 {
+    let mut sim = sim_on(surface);
+    let r = sim.flight().radius();
+    let a = deg_to_rad(16.0);
+    let s = BallState {
+        pos: DVec3::new(0.0, r + 0.05, 0.5),
+        vel: DVec3::new(0.0, -30.0 * a.sin(), 30.0 * a.cos()),
+        spin: DVec3::ZERO,
+    };
+    let ev = run_ball(&mut sim, s, LaunchOptions::default(), 200);
+    let (_, vi, vf) = bounces(&ev)[0];
+    let e = vf.y / -vi.y;
+    let mu = (vi.z - vf.z) / (-vi.y * (1.0 + e));
+    100.0 * (1.0 - mu) + 150.0 * (0.81 - e)
+}
+
+spin_test! {
+    /// Presets land in their ITF pace category: clay slow (< 30), hard medium (35–39),
+    /// grass fast (>= 45).
+    fn surface_presets_reproduce_their_itf_pace() {
+        let clay = court_pace_rating(Surface::clay());
+        let hard = court_pace_rating(Surface::hard());
+        let grass = court_pace_rating(Surface::grass());
+        eprintln!("CPR: clay {clay:.1}, hard {hard:.1}, grass {grass:.1}");
+        assert!(clay < 30.0, "clay {clay}");
+        assert!((35.0..45.0).contains(&hard), "hard {hard}");
+        assert!(grass >= 45.0, "grass {grass}");
+    }
+}
+
+spin_test! {
+    /// The ITF ball rule: dropped from 254 cm (bottom of the ball) onto the default hard
+    /// court, the ball rebounds to 135–147 cm.
+    fn dropped_ball_rebounds_within_the_itf_range() {
+        let mut sim = sim_on(Surface::hard());
+        let r = sim.flight().radius();
+        let s = BallState { pos: DVec3::new(0.0, 2.54 + r, 0.0), vel: DVec3::ZERO, spin: DVec3::ZERO };
+        let id = sim.launch(s, LaunchOptions::default()).unwrap();
+        let mut bounced = false;
+        let mut apex: f64 = 0.0;
+        for _ in 0..400 {
+            sim.tick().unwrap();
+            bounced |= sim.events().iter().any(|e| matches!(e.kind, EventKind::Bounce { .. }));
+            let st = sim.state(id).unwrap();
+            if bounced {
+                apex = apex.max(st.pos.y - r);
+                if st.vel.y < 0.0 {
+                    break;
+                }
+            }
+        }
+        eprintln!("rebound from 254 cm: {:.1} cm", apex * 100.0);
+        assert!((1.35..=1.47).contains(&apex), "rebound {apex} m");
+    }
+}
+
+/// The first bounce of a ball arriving with `vel` and spin `spin` (rad/s, topspin > 0,
+/// heading +z) on `surface`: (velocity after, spin after).
+fn one_bounce(surface: Surface, vel: DVec3, spin: f64) -> (DVec3, DVec3) {
+    let mut sim = sim_on(surface);
+    let r = sim.flight().radius();
+    let s = BallState {
+        pos: DVec3::new(0.0, r + 1e-3, 5.0),
+        vel,
+        spin: DVec3::new(spin, 0.0, 0.0),
+    };
+    let ev = run_ball(&mut sim, s, LaunchOptions::default(), 10);
+    let (_, _, out) = bounces(&ev)[0];
+    let st = sim
+        .ids()
+        .next()
+        .map(|id| sim.state(id).unwrap().spin)
+        .unwrap_or(DVec3::ZERO);
+    (out, st)
+}
+
+spin_test! {
+    /// Same incoming velocity: topspin leaves faster and lower than backspin; heavy backspin
+    /// on a steep drop shot checks up (the ball nearly stops or comes back).
+    fn topspin_kicks_forward_backspin_checks_up() {
+        for surface in [Surface::hard(), Surface::clay(), Surface::grass()] {
+            let vin = DVec3::new(0.0, -8.0, 18.0);
+            let (top, _) = one_bounce(surface, vin, 300.0);
+            let (back, _) = one_bounce(surface, vin, -300.0);
+            assert!(top.z > back.z, "topspin {top:?} backspin {back:?}");
+            let angle = |v: DVec3| v.y.atan2(v.z);
+            assert!(angle(top) < angle(back));
+            let (drop, _) = one_bounce(surface, DVec3::new(0.0, -6.0, 4.0), -400.0);
+            assert!(drop.z < 0.3, "drop shot kept {drop:?}");
+        }
+    }
+}
+
+spin_test! {
+    /// Energy (translation + rotation) never rises at a bounce, over many random contacts on
+    /// every preset.
+    fn bounce_never_adds_energy() {
+        let ball = spinshot::model::Ball::default();
+        let mut rng = common::Rng(5);
+        for surface in [Surface::hard(), Surface::clay(), Surface::grass(), Surface { restitution: 1.0, friction: 2.0, tangential_restitution: 1.0 }] {
+            for _ in 0..2000 {
+                let s = BallState {
+                    pos: DVec3::new(0.0, ball.radius, 0.0),
+                    vel: DVec3::new(rng.range(-30.0, 30.0), rng.range(-30.0, -0.1), rng.range(-30.0, 30.0)),
+                    spin: DVec3::new(rng.range(-800.0, 800.0), rng.range(-800.0, 800.0), rng.range(-800.0, 800.0)),
+                };
+                let e = |s: &BallState| 0.5 * s.vel.length_squared() + 0.5 * ball.inertia_factor * ball.radius * ball.radius * s.spin.length_squared();
+                let out = spinshot::court::bounce(&surface, &ball, &s);
+                assert!(e(&out) <= e(&s) * (1.0 + 1e-12), "{} -> {}", e(&s), e(&out));
+            }
+        }
+    }
+}
+
+spin_test! {
+    /// Successive bounces get lower and slower, the flight continues through all of them,
+    /// and the ball leaves play after a bounded number.
+    fn successive_bounces_decrease_and_end() {
+        for surface in [Surface::hard(), Surface::clay(), Surface::grass()] {
+            let mut sim = sim_on(surface);
+            let r = sim.flight().radius();
+            let s = BallState { pos: DVec3::new(0.0, 1.5, -10.0), vel: DVec3::new(0.0, 2.0, 4.0), spin: DVec3::ZERO };
+            let ev = run_ball(&mut sim, s, LaunchOptions::default(), 20_000);
+            let b = bounces(&ev);
+            assert!(b.len() >= 4, "{} bounces", b.len());
+            assert!(b.len() <= 12);
+            for w in b.windows(2) {
+                assert!(w[1].2.y < w[0].2.y, "rebound speed must fall");
+                assert!(w[1].2.length() < w[0].2.length());
+                assert!(w[1].0.time > w[0].0.time);
+            }
+            assert!(matches!(ev.last().unwrap().kind, EventKind::OutOfPlay { reason: OutReason::AtRest | OutReason::MaxBounces }));
+            assert!(sim.is_empty());
+            let _ = r;
+        }
+    }
+}
+
+/// A serve from 2.7 m at the centre of the near baseline into the far deuce box, flat, at
+/// 50 m/s; returns the first bounce's call.
+fn serve(elevation_deg: f64) -> (spinshot::sim::Call, DVec3) {
+    let mut sim = Simulation::new(SimConfig::default()).unwrap();
+    let r = sim.flight().radius();
+    let target = Region::Service(Side::Far, ServiceBox::Deuce).rect();
+    let aim_x = 0.5 * (target.x0 + target.x1);
+    let az = (aim_x / (HALF_LENGTH + 5.0)).atan();
+    let launch = Launch {
+        origin: DVec3::new(0.0, 2.7, -HALF_LENGTH),
+        speed: 50.0,
+        elevation: deg_to_rad(elevation_deg),
+        azimuth: az,
+        spin: 0.0,
+        sidespin: 0.0,
+    };
+    let opts = LaunchOptions {
+        region: Some(Region::Service(Side::Far, ServiceBox::Deuce)),
+    };
+    let ev = run_ball(&mut sim, launch.state(r).unwrap(), opts, 1000);
+    assert!(
+        !ev.iter().any(|e| matches!(e.kind, EventKind::NetHit)),
+        "serve at {elevation_deg}° hit the net"
+    );
+    match bounces(&ev)[0].0.kind {
+        EventKind::Bounce { call, .. } => (call, bounces(&ev)[0].0.point),
+        _ => unreachable!(),
+    }
+}
+
+spin_test! {
+    /// A flat 50 m/s serve from 2.7 m at the baseline centre lands in the deuce box; the
+    /// same serve 5° higher is called long.
+    fn serve_in_and_five_degrees_higher_long() {
+        let (good, p) = serve(-6.0);
+        assert!(good.is_in && good.first, "{good:?} at {p:?}");
+        assert_eq!(good.area, Area::Service(Side::Far, ServiceBox::Deuce));
+        let (long, q) = serve(-1.0);
+        assert!(!long.is_in, "{long:?} at {q:?}");
+        assert!(q.z > spinshot::court::SERVICE_LINE);
+    }
+}
+
+spin_test! {
+    /// Line calls: a ball touching the line is in (contact within one radius of the region).
+    fn touching_the_line_is_in() {
+        let r = 0.0335;
+        let half = Region::SinglesHalf(Side::Far);
+        assert!(half.call(4.115 + r * 0.99, 5.0, r));
+        assert!(!half.call(4.115 + r * 1.01, 5.0, r));
+        assert!(half.call(0.0, HALF_LENGTH + r * 0.999, r));
+        assert!(!half.call(0.0, HALF_LENGTH + r + 1e-6, r));
+        assert_eq!(Area::of(4.5, 3.0), Area::Alley(Side::Far));
+        assert_eq!(Area::of(2.0, -3.0), Area::Service(Side::Near, ServiceBox::Ad));
+        assert_eq!(Area::of(-2.0, -3.0), Area::Service(Side::Near, ServiceBox::Deuce));
+        assert_eq!(Area::of(0.0, -9.0), Area::Backcourt(Side::Near));
+        assert_eq!(Area::of(7.0, 13.0), Area::Outside(Side::Far));
+    }
+}
+
+spin_test! {
+    /// The net: 0.914 m at the centre, 1.07 m at the posts (and at the singles sticks), sagging
+    /// monotonically between; nothing beyond the posts.
+    fn net_height_profile() {
+        for net in [Net::doubles(), Net::singles()] {
+            assert_eq!(net.height_at(0.0), 0.914);
+            assert!((net.height_at(6.399) - 1.07).abs() < 1e-12);
+            assert_eq!(net.height_at(6.5), 0.0);
+            let mut last = 0.0;
+            for k in 0..=63 {
+                let h = net.height_at(k as f64 * 0.1);
+                assert!(h >= last && h <= 1.07 + 1e-12);
+                last = h;
+            }
+        }
+        assert!((Net::singles().height_at(5.029) - 1.07).abs() < 1e-12);
+        assert!(Net::singles().height_at(4.115) > Net::doubles().height_at(4.115));
+    }
+}
+
+spin_test! {
+    /// A ball driven into the net never passes through: it reports a net hit and lands on the
+    /// hitter's side, at any frame rate and even with a coarse step.
+    fn net_hits_never_tunnel() {
+        for step in [1.0 / 120.0, 1.0 / 30.0, 0.1] {
+            let cfg = SimConfig { flight: spinshot::flight::FlightConfig { step, ..Default::default() }, ..SimConfig::default() };
+            let mut sim = Simulation::new(cfg).unwrap();
+            let r = sim.flight().radius();
+            let launch = Launch { origin: DVec3::new(1.0, 0.6, -3.0), speed: 40.0, elevation: 0.0, azimuth: 0.0, spin: 0.0, sidespin: 0.0 };
+            let ev = run_ball(&mut sim, launch.state(r).unwrap(), LaunchOptions::default(), 10_000);
+            assert!(ev.iter().any(|e| matches!(e.kind, EventKind::NetHit)), "step {step}");
+            assert!(!ev.iter().any(|e| matches!(e.kind, EventKind::NetCrossing { .. })));
+            for (b, _, _) in bounces(&ev) {
+                assert!(b.point.z < 0.0, "bounced on the far side at {:?}", b.point);
+            }
+        }
+    }
+}
+
+spin_test! {
+    /// Clearing the net reports a crossing with the clearance over the cord; going around
+    /// the post (beyond it) is not a net hit.
+    fn net_crossings_report_clearance() {
+        let mut sim = Simulation::new(SimConfig::default()).unwrap();
+        let r = sim.flight().radius();
+        let launch = Launch { origin: DVec3::new(0.0, 1.0, -11.885), speed: 30.0, elevation: deg_to_rad(7.0), azimuth: 0.0, spin: 300.0, sidespin: 0.0 };
+        let ev = run_ball(&mut sim, launch.state(r).unwrap(), LaunchOptions::default(), 2000);
+        let c = ev.iter().find_map(|e| match e.kind { EventKind::NetCrossing { clearance } => Some((clearance, e.point)), _ => None }).unwrap();
+        assert!((c.0 - (c.1.y - 0.914)).abs() < 1e-12 && c.0 > 0.0);
+        // Outside the posts, low: passes.
+        let mut sim = Simulation::new(SimConfig::default()).unwrap();
+        let around = BallState { pos: DVec3::new(7.0, 0.5, -2.0), vel: DVec3::new(0.0, 1.0, 20.0), spin: DVec3::ZERO };
+        let ev = run_ball(&mut sim, around, LaunchOptions::default(), 2000);
+        assert!(!ev.iter().any(|e| matches!(e.kind, EventKind::NetHit)));
+        assert!(ev.iter().any(|e| matches!(e.kind, EventKind::NetCrossing { .. })));
+    }
+}
+
+spin_test! {
+    /// Bounces keep the frame-rate independence: 30/60/144 Hz and jittery frames give the
+    /// same bounce points and times, to the bit.
+    fn bounces_are_frame_rate_independent() {
+        let launch = Launch { origin: DVec3::new(0.3, 1.0, -11.885), speed: 32.0, elevation: deg_to_rad(8.0), azimuth: deg_to_rad(3.0), spin: 350.0, sidespin: 40.0 };
+        let mut runs = Vec::new();
+        for pattern in 0..4 {
+            let mut sim = Simulation::new(SimConfig { surface: Surface::clay(), ..SimConfig::default() }).unwrap();
+            let r = sim.flight().radius();
+            sim.launch(launch.state(r).unwrap(), LaunchOptions::default()).unwrap();
+            let mut rng = common::Rng(3);
+            let mut pts = Vec::new();
+            while !sim.is_empty() && sim.time() < 20.0 {
+                let dt = match pattern { 0 => 1.0 / 30.0, 1 => 1.0 / 60.0, 2 => 1.0 / 144.0, _ => rng.range(0.001, 0.06) };
+                sim.step(dt).unwrap();
+                for e in sim.events() {
+                    if matches!(e.kind, EventKind::Bounce { .. }) {
+                        pts.push((e.time.to_bits(), e.point.x.to_bits(), e.point.z.to_bits()));
+                    }
+                }
+            }
+            runs.push(pts);
+        }
+        assert!(runs[0].len() >= 3);
+        for r in &runs[1..] {
+            assert_eq!(&runs[0], r);
+        }
+    }
+}
