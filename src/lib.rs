@@ -32,5 +32,6 @@ pub mod units;
 
 pub use error::{Error, Expected, Result};
 pub use glam::DVec3;
+pub mod aim;
 pub mod court;
 pub mod sim;

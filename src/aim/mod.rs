@@ -1,0 +1,350 @@
+//! Aim: the inverse problem of the paper's section 3. Given a contact point, a target on the
+//! court and the player's bounds on speed, elevation and spin, find the launch that lands on
+//! the target, clears the net and has the shortest flight time.
+//!
+//! The problem ([`FlightProblem`], behind the [`ShotProblem`] trait) is kept apart from the
+//! three solvers, which are tested on problems with known answers too:
+//! - [`Method::Fast`] (default): ours, exact and quick; see [`fast`].
+//! - [`Method::Nested`]: the paper's 3.1, nested binary/ternary searches; see [`nested`].
+//! - [`Method::Penalty`]: the paper's 3.2, penalty function minimised by gradient
+//!   projection; see [`penalty`].
+//!
+//! Every solver flies its candidates with the very integrator and step the simulation uses,
+//! so a returned shot, launched into a [`crate::sim::Simulation`] with the same
+//! configuration, lands where the solver says. Each has a hard cap on flights.
+
+mod diagnose;
+pub mod fast;
+pub mod nested;
+pub mod penalty;
+mod problem;
+
+pub use problem::{Eval, FlightProblem, Geometry, OutOfBudget, Range, ShotProblem};
+
+use crate::court::{Net, Side};
+use crate::error::{finite, non_negative, positive, Error, Result};
+use crate::flight::{FlightConfig, Launch};
+use glam::DVec3;
+
+/// Which solver to use.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Method {
+    /// Ours: Newton/secant on the landing equation with warm starts, on the fastest-shot
+    /// frontier, minimised over spin (see [`fast`]).
+    #[default]
+    Fast,
+    /// The paper's 3.1 nested searches.
+    Nested,
+    /// The paper's 3.2 penalty function with gradient projection.
+    Penalty,
+}
+
+impl Method {
+    /// Lower-case name: `"fast"`, `"nested"`, `"penalty"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Fast => "fast",
+            Method::Nested => "nested",
+            Method::Penalty => "penalty",
+        }
+    }
+
+    /// Parses a name written by [`Method::name`].
+    pub fn from_name(name: &str) -> Option<Method> {
+        [Method::Fast, Method::Nested, Method::Penalty]
+            .into_iter()
+            .find(|m| m.name() == name)
+    }
+
+    /// The default cap on flights integrated by one aim with this method.
+    pub fn default_max_flights(self) -> u32 {
+        match self {
+            Method::Fast => 600,
+            Method::Nested => 20_000,
+            Method::Penalty => 30_000,
+        }
+    }
+}
+
+/// The player's bounds on the launch.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bounds {
+    /// Launch speed, m/s, `0 ≤ min ≤ max ≤ 120`.
+    pub speed: Range,
+    /// Elevation above the horizontal, rad, within `(−π/2, π/2)`.
+    pub elevation: Range,
+    /// Spin, rad/s, topspin `> 0`, within `[−1500, 1500]`.
+    pub spin: Range,
+}
+
+impl Default for Bounds {
+    fn default() -> Self {
+        Bounds {
+            speed: Range::new(10.0, 45.0),
+            elevation: Range::new(-10f64.to_radians(), 35f64.to_radians()),
+            spin: Range::new(-300.0, 500.0),
+        }
+    }
+}
+
+/// One aim request.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AimRequest {
+    /// Ball centre at contact, m (height above the ball's radius).
+    pub contact: DVec3,
+    /// Target on the court, `(x, z)` m, across the net from the contact point.
+    pub target: (f64, f64),
+    /// The player's bounds.
+    pub bounds: Bounds,
+    /// Solver.
+    pub method: Method,
+    /// Required height of the ball's centre above the net's top where the shot crosses it,
+    /// m; `None`: the ball's radius (the whole ball clears the cord).
+    pub margin: Option<f64>,
+    /// A shot is on target when it lands within this distance, m (default 1e-4).
+    pub tolerance: f64,
+    /// Cap on flights integrated; `None`: [`Method::default_max_flights`].
+    pub max_flights: Option<u32>,
+}
+
+impl Default for AimRequest {
+    fn default() -> Self {
+        AimRequest {
+            contact: DVec3::new(0.0, 1.0, -11.885),
+            target: (0.0, 8.0),
+            bounds: Bounds::default(),
+            method: Method::Fast,
+            margin: None,
+            tolerance: 1e-4,
+            max_flights: None,
+        }
+    }
+}
+
+/// A launch found by the solver.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Shot {
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Elevation, rad.
+    pub elevation: f64,
+    /// Azimuth, rad from `+z` towards `+x`.
+    pub azimuth: f64,
+    /// Spin, rad/s (topspin `> 0`).
+    pub spin: f64,
+}
+
+/// Why no shot in the bounds lands on the target and clears the net.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reason {
+    /// Every shot that clears the net lands short of the target (e.g. `v_max` too low).
+    TooShort,
+    /// Every shot that clears the net lands beyond the target (e.g. `v_min` too high).
+    TooLong,
+    /// Shots that reach the target exist, but none of them clears the net.
+    Net,
+    /// Net-clearing shots land both short of and beyond the target, yet the solver found no
+    /// shot on it within its budget (only the paper's methods are expected to do this).
+    NotFound,
+}
+
+/// Outcome of an aim.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Status {
+    /// The shot lands on the target (within the tolerance) and clears the net.
+    Hit,
+    /// No such shot was found; the result holds the closest one that clears the net (or,
+    /// if none does, the closest one).
+    Unreachable(Reason),
+}
+
+/// Why a solver stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Termination {
+    /// It met its convergence criteria.
+    Converged,
+    /// It established that no shot within the bounds is feasible.
+    Infeasible,
+    /// It used up its flight budget.
+    FlightBudget,
+    /// It reached its iteration limit.
+    IterationLimit,
+}
+
+/// How the solver got there.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Diagnostics {
+    /// The solver.
+    pub method: Method,
+    /// Flights integrated.
+    pub flights: u32,
+    /// Outer iterations of the solver.
+    pub iterations: u32,
+    /// Why it stopped.
+    pub termination: Termination,
+}
+
+/// What an aim returns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AimResult {
+    /// Hit, or why not.
+    pub status: Status,
+    /// The launch.
+    pub shot: Shot,
+    /// The full launch, ready for [`crate::sim::Simulation::launch`] via
+    /// [`Launch::state`].
+    pub launch: Launch,
+    /// Flight time to the landing, s.
+    pub flight_time: f64,
+    /// Landing point on the court, m.
+    pub landing: DVec3,
+    /// Distance from the landing point to the target, m.
+    pub miss: f64,
+    /// Height of the ball's centre above the net's top where it crosses the net plane, m;
+    /// `None` if it lands short of the net.
+    pub net_clearance: Option<f64>,
+    /// Solver diagnostics.
+    pub diagnostics: Diagnostics,
+}
+
+/// What a solver hands back to [`aim`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SolverOutput {
+    /// The best on-target, net-clearing shot found.
+    pub best: Option<Eval>,
+    /// Outer iterations.
+    pub iterations: u32,
+    /// Why it stopped.
+    pub termination: Termination,
+}
+
+/// Whether `e` is on target within `tol` (m) and clears the net.
+pub fn is_hit(e: &Eval, target: f64, tol: f64) -> bool {
+    e.clears() && crate::math::abs(e.miss(target)) <= tol
+}
+
+/// Keeps the faster of two hits.
+pub(crate) fn keep_best(best: &mut Option<Eval>, e: Eval) {
+    if best.is_none_or(|b| e.time < b.time) {
+        *best = Some(e);
+    }
+}
+
+fn check_range(field: &'static str, r: Range, lo: f64, hi: f64) -> Result<()> {
+    finite(field, r.min)?;
+    finite(field, r.max)?;
+    if r.min > r.max {
+        return Err(Error::InvertedBounds {
+            field,
+            min: r.min,
+            max: r.max,
+        });
+    }
+    crate::error::between(field, r.min, lo, hi)?;
+    crate::error::between(field, r.max, lo, hi)?;
+    Ok(())
+}
+
+impl AimRequest {
+    /// Checks the request: finite numbers, ordered bounds within physical limits, contact
+    /// above the court, target across the net, tolerance `> 0`, margin `>= 0`.
+    pub fn validate(&self, radius: f64) -> Result<()> {
+        finite("contact.x", self.contact.x)?;
+        finite("contact.y", self.contact.y)?;
+        finite("contact.z", self.contact.z)?;
+        finite("target.x", self.target.0)?;
+        finite("target.z", self.target.1)?;
+        check_range("bounds.speed", self.bounds.speed, 0.0, 120.0)?;
+        let half_pi = core::f64::consts::FRAC_PI_2 - 1e-6;
+        check_range("bounds.elevation", self.bounds.elevation, -half_pi, half_pi)?;
+        check_range("bounds.spin", self.bounds.spin, -1500.0, 1500.0)?;
+        positive("tolerance", self.tolerance)?;
+        if let Some(m) = self.margin {
+            non_negative("margin", m)?;
+        }
+        if self.contact.y <= radius {
+            return Err(Error::Geometry {
+                field: "contact.y",
+                reason: "the contact point must be above the court by more than the ball's radius",
+            });
+        }
+        if self.contact.z == 0.0 || self.target.1 == 0.0 || Side::of(self.contact.z) == Side::of(self.target.1) {
+            return Err(Error::Geometry {
+                field: "target",
+                reason: "the target must be on the other side of the net from the contact point",
+            });
+        }
+        if let Some(0) = self.max_flights {
+            return Err(Error::Invalid {
+                field: "max_flights",
+                value: 0.0,
+                expected: crate::Expected::AtLeastOne,
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Aims one shot for a simulation configured with `flight` and `net`.
+///
+/// Invalid input is an [`Error`]; an unreachable target is an `Ok` result with
+/// [`Status::Unreachable`].
+pub fn aim(flight: &FlightConfig, net: &Net, req: &AimRequest) -> Result<AimResult> {
+    let fl = flight.build()?;
+    net.validate()?;
+    req.validate(fl.radius())?;
+    let margin = req.margin.unwrap_or(fl.radius());
+    let b = req.bounds;
+    let mut problem = FlightProblem::new(
+        fl,
+        req.contact,
+        req.target,
+        [b.speed, b.elevation, b.spin],
+        net,
+        margin,
+        req.max_flights.unwrap_or(req.method.default_max_flights()),
+    );
+    let out = match req.method {
+        Method::Fast => fast::solve(&mut problem, req.tolerance),
+        Method::Nested => nested::solve(&mut problem, req.tolerance),
+        Method::Penalty => penalty::solve(&mut problem, req.tolerance),
+    };
+    let (status, eval) = match out.best {
+        Some(e) if is_hit(&e, problem.target(), req.tolerance) => (Status::Hit, Some(e)),
+        _ => {
+            let (reason, closest) = diagnose::closest(&mut problem);
+            (Status::Unreachable(reason), closest)
+        }
+    };
+    let eval = eval.unwrap_or(Eval {
+        z: [b.speed.min, b.elevation.min, b.spin.min],
+        distance: f64::NAN,
+        time: f64::NAN,
+        clearance: None,
+        landing: DVec3::NAN,
+    });
+    let launch = problem.launch(eval.z);
+    let target = DVec3::new(req.target.0, 0.0, req.target.1);
+    Ok(AimResult {
+        status,
+        shot: Shot {
+            speed: eval.z[0],
+            elevation: eval.z[1],
+            azimuth: problem.azimuth(),
+            spin: eval.z[2],
+        },
+        launch,
+        flight_time: eval.time,
+        landing: eval.landing,
+        miss: (eval.landing - target).length(),
+        net_clearance: eval
+            .clearance
+            .map(|c| c + problem.net_required() - problem.net_top()),
+        diagnostics: Diagnostics {
+            method: req.method,
+            flights: problem.flights(),
+            iterations: out.iterations,
+            termination: out.termination,
+        },
+    })
+}
