@@ -120,4 +120,4 @@ spin_test! {
 }
 
 /// Regenerate only when the physics changes on purpose (the failing test prints the new value).
-const GOLDEN: u64 = 0xd5492af9e29c5de6;
+const GOLDEN: u64 = 0x160ce94fb9203c99;

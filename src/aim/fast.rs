@@ -35,6 +35,8 @@ const COARSE_EPS: f64 = 1e-5;
 /// Net clearance aimed at when the net constraint is active, m (just above zero, so rounding
 /// never leaves the ball under the required height).
 const NET_EPS: f64 = 1e-5;
+/// Most flights one net solve may take before it gives up on that spin.
+const NET_SOLVE_FLIGHTS: u32 = 60;
 /// Most frontier points remembered.
 const CACHE: usize = 64;
 /// Spin step of the frontier slope, rad/s.
@@ -134,15 +136,6 @@ impl Free {
             Free::SpeedSpin => &[0, 2],
         }
     }
-}
-
-/// Where a net solve starts.
-#[derive(Clone, Copy, Debug)]
-enum Start {
-    /// A shot on the landing curve (on target).
-    OnCurve(Eval),
-    /// Near this `(v, α)` (a neighbouring spin's solution).
-    Near(f64, f64),
 }
 
 /// Outcome of the search for the low elevation root at fixed `(v, ω)`.
@@ -392,17 +385,18 @@ impl<P: ShotProblem> Fast<'_, P> {
         // more than full speed.
         let near = 0.02 * self.bounds()[2].width() + 1.0;
         if let Some((v, a, Kind::Net, _)) = self.warm_kind.filter(|k| math::abs(k.3 - w) <= near) {
-            if let Some(e) = self.net_solve(m, w, Start::Near(v, a))? {
-                if e.z[0] < vb.max {
-                    self.warm = Some((e.z[0], e.z[1]));
-                    self.warm_kind = Some((e.z[0], e.z[1], Kind::Net, w));
-                    return Ok(Some(Point {
+            if let Some(e) = self.net_solve(m, w, None, (a, v))? {
+                if e.z[0] < vb.max && e.z[1] > ab.min {
+                    let p = Point {
                         w,
                         e,
                         kind: Kind::Net,
                         slope: f64::NAN,
                         free: Free::SpeedAlpha,
-                    }));
+                    };
+                    self.warm = Some((e.z[0], e.z[1]));
+                    self.warm_kind = Some((e.z[0], e.z[1], Kind::Net, w));
+                    return Ok(Some(p));
                 }
             }
         }
@@ -418,30 +412,27 @@ impl<P: ShotProblem> Fast<'_, P> {
             slope: f64::NAN,
             free: Free::of(kind),
         };
-        let found = match root {
-            LowRoot::Root(e) => {
-                if e.clears() {
-                    Some(point(e, Kind::SpeedMax))
-                } else {
-                    self.net_solve(m, w, Start::OnCurve(e))?
-                        .map(|n| point(n, Kind::Net))
-                }
-            }
+        // The lowest elevation with a speed in bounds (full speed, or α_min), then up the
+        // landing curve to the net if the net is in the way.
+        let start = match root {
+            LowRoot::Root(e) => Some((e, Kind::SpeedMax)),
             LowRoot::LongAtMin => {
                 let warm_v = self.warm.map(|(v, _)| v);
-                match self.speed_root(m, ab.min, w, warm_v)? {
-                    Some(e) => {
-                        if e.clears() {
-                            Some(point(e, Kind::AlphaMin))
-                        } else {
-                            self.net_solve(m, w, Start::OnCurve(e))?
-                                .map(|n| point(n, Kind::Net))
-                        }
-                    }
-                    None => None,
-                }
+                self.speed_root(m, ab.min, w, warm_v)?.map(|e| (e, Kind::AlphaMin))
             }
             LowRoot::Short => None,
+        };
+        let found = match start {
+            Some((e, kind)) if e.clears() => Some(point(e, kind)),
+            Some((e, _)) => {
+                let lo = e.clearance.map(|c| (e.z[1], c - NET_EPS, e.z[0]));
+                let guess = self
+                    .parabola_guess(&e)
+                    .map(|(v, a)| (a, v))
+                    .unwrap_or((e.z[1] + 0.05, e.z[0]));
+                self.net_solve(m, w, lo, guess)?.map(|n| point(n, Kind::Net))
+            }
+            None => None,
         };
         if let Some(p) = found {
             self.warm = Some((p.e.z[0], p.e.z[1]));
@@ -546,7 +537,7 @@ impl<P: ShotProblem> Fast<'_, P> {
         let mut x2 = b - G * (b - a);
         let (mut f1, mut e1) = f(self, x1)?;
         let (mut f2, mut e2) = f(self, x2)?;
-        for _ in 0..20 {
+        for _ in 0..12 {
             if f1 > 0.0 {
                 return Ok(e1.map(|e| (x1, e)));
             }
@@ -695,177 +686,130 @@ impl<P: ShotProblem> Fast<'_, P> {
         Some((math::sqrt(v2), libm::atan(tt)))
     }
 
-    /// Elevation root of `miss = 0` at `(v, ·, w)` by secant steps from `a0` with an initial
-    /// slope `k0` (m/rad), falling back to [`Fast::low_root`]. Returns the shot and the last
-    /// slope estimate.
-    fn alpha_root(&mut self, m: Model, v: f64, w: f64, a0: f64, k0: f64) -> R<Option<(Eval, f64)>> {
-        let ab = self.bounds()[1];
+    /// The speed that lands elevation `a` on the target at spin `w`: secant steps from the
+    /// guess `v0` (with slope `k` m per m/s when known), falling back to the bracketing
+    /// [`Fast::speed_root`]. Range grows with speed, so the root is unique.
+    fn speed_root_near(&mut self, m: Model, a: f64, w: f64, v0: f64, k: Option<f64>) -> R<Option<(Eval, f64)>> {
+        let vb = self.bounds()[0];
         let target = self.p.target();
         let eps = self.eps_of(m);
-        if k0 > 0.0 && k0.is_finite() {
-            if let Some(mut e) = self.eval(m, [v, a0, w])? {
-                let (mut x, mut f, mut k) = (a0, e.miss(target), k0);
-                for _ in 0..6 {
-                    if math::abs(f) <= eps {
-                        return Ok(Some((e, k)));
-                    }
-                    let xn = ab.clamp(x - f / k);
-                    if xn == x {
-                        break;
-                    }
-                    let Some(en) = self.eval(m, [v, xn, w])? else { break };
-                    let fnew = en.miss(target);
-                    let kn = (fnew - f) / (xn - x);
-                    if !(kn > 0.0) {
-                        break;
-                    }
-                    (x, f, k, e) = (xn, fnew, kn, en);
+        let v0 = vb.clamp(v0);
+        if let Some(mut e) = self.eval(m, [v0, a, w])? {
+            let (mut x, mut f) = (v0, e.miss(target));
+            let mut k = k.filter(|k| *k > 0.0).unwrap_or_else(|| 2.0 * e.distance / v0.max(1.0));
+            for _ in 0..6 {
+                if math::abs(f) <= eps {
+                    return Ok(Some((e, k)));
                 }
-            }
-        }
-        let root = self.low_root(m, v, w, a0)?;
-        Ok(match root {
-            LowRoot::Root(e) => Some((e, k0)),
-            _ => None,
-        })
-    }
-
-    /// The fastest point of the landing curve at spin `w` where the ball clears the net
-    /// exactly: regula falsi in speed on `g(v) = clearance(v, α(v)) − NET_EPS`, with `α(v)`
-    /// the landing root (secant, warm-started), starting near `x0 = (v, α)` with a Newton
-    /// step from a finite-difference slope of `g` along the curve.
-    fn net_solve(&mut self, m: Model, w: f64, start: Start) -> R<Option<Eval>> {
-        let [vb, ab, _] = self.bounds();
-        let target = self.p.target();
-        let g = |e: &Eval| e.clearance.map(|c| c - NET_EPS);
-        let x0 = match start {
-            Start::OnCurve(e) => [e.z[0], e.z[1]],
-            Start::Near(v, a) => [v, a],
-        };
-        // Local derivatives at x0: D_v, D_α, C_v, C_α.
-        let e0 = match start {
-            Start::OnCurve(e) => e,
-            Start::Near(..) => match self.eval(m, [x0[0], x0[1], w])? {
-                Some(e) => e,
-                None => return Ok(None),
-            },
-        };
-        let hv = -1e-5 * (1.0 + x0[0]);
-        let ha = 1e-6;
-        let Some(ev) = self.eval(m, [x0[0] + hv, x0[1], w])? else { return Ok(None) };
-        let Some(ea) = self.eval(m, [x0[0], ab.clamp(x0[1] + ha), w])? else { return Ok(None) };
-        let (Some(c0), Some(cv), Some(ca)) = (e0.clearance, ev.clearance, ea.clearance) else {
-            return Ok(None);
-        };
-        let d_v = (ev.distance - e0.distance) / hv;
-        let d_a = (ea.distance - e0.distance) / ha;
-        let c_v = (cv - c0) / hv;
-        let c_a = (ca - c0) / ha;
-        if !(d_a > 0.0) {
-            return Ok(None);
-        }
-        // Onto the landing curve at x0's speed.
-        let (mut e, mut k) = match start {
-            Start::OnCurve(e) => (e, d_a),
-            Start::Near(..) => {
-                let a_start = x0[1] - e0.miss(target) / d_a;
-                match self.alpha_root(m, x0[0], w, ab.clamp(a_start), d_a)? {
-                    Some(r) => r,
-                    None => return Ok(None),
-                }
-            }
-        };
-        let Some(mut gv) = g(&e) else { return Ok(None) };
-        // dg/dv along the curve (dα/dv = −D_v/D_α).
-        let dg = c_v - c_a * d_v / d_a;
-        // Far from the solution, a better first step than Newton on dg: the parabola through
-        // the net and the target, with gravity calibrated on the flight just made.
-        let mut first = if gv < -0.05 { self.parabola_guess(&e) } else { None };
-        let mut first_a = first.map(|f| f.1);
-        // Bracket: `fast` end (g < 0) and `slow` end (g > 0), each (v, g, α).
-        let mut fast: Option<(f64, f64, f64)> = None;
-        let mut slow: Option<(f64, f64, f64, Eval)> = None;
-        let mut prev: Option<(f64, f64)> = None;
-        let mut floor = vb.min;
-        let mut side = 0i8;
-        for _ in 0..16 {
-            if math::abs(gv) <= 0.5 * NET_EPS {
-                return Ok(Some(e));
-            }
-            let (v, a) = (e.z[0], e.z[1]);
-            if gv < 0.0 {
-                if v <= vb.min {
+                let xn = vb.clamp(x - f / k);
+                if xn == x {
+                    // Pinned on a speed bound that the root lies beyond.
                     return Ok(None);
                 }
-                fast = Some((v, gv, a));
+                let Some(en) = self.eval(m, [xn, a, w])? else { break };
+                let fnew = en.miss(target);
+                let kn = (fnew - f) / (xn - x);
+                if !(kn > 0.0) {
+                    break;
+                }
+                (x, f, k, e) = (xn, fnew, kn, en);
+            }
+        }
+        Ok(self.speed_root(m, a, w, None)?.map(|e| (e, 2.0 * e.distance / e.z[0].max(1.0))))
+    }
+
+    /// The fastest point of the landing curve at spin `w` that clears the net exactly.
+    ///
+    /// Along the landing curve parameterised by elevation (each elevation has one landing
+    /// speed), both the clearance at the net and the flight time grow with elevation, on the
+    /// low and the high (lob) side of the peak alike, so the fastest net-clearing shot is
+    /// the lowest elevation whose clearance is `NET_EPS`: regula falsi on it. `lo` is a known
+    /// elevation below it (with its clearance and speed), `guess` a first elevation and speed.
+    fn net_solve(
+        &mut self,
+        m: Model,
+        w: f64,
+        lo: Option<(f64, f64, f64)>,
+        guess: (f64, f64),
+    ) -> R<Option<Eval>> {
+        let ab = self.bounds()[1];
+        let g = |e: &Eval| e.clearance.map(|c| c - NET_EPS);
+        let budget_start = self.p.flights();
+        let mut lo = lo;
+        let mut hi: Option<(f64, f64, f64, Eval)> = None;
+        let mut prev: Option<(f64, f64)> = lo.map(|l| (l.0, l.1));
+        let mut x = match lo {
+            Some(l) if guess.0 <= l.0 => ab.clamp(l.0 + 0.05),
+            _ => ab.clamp(guess.0),
+        };
+        let mut vg = guess.1;
+        let mut k = None;
+        let mut side = 0i8;
+        for _ in 0..16 {
+            if self.p.flights() - budget_start > NET_SOLVE_FLIGHTS {
+                return Ok(None);
+            }
+            let Some((e, kn)) = self.speed_root_near(m, x, w, vg, k)? else {
+                // No speed in the bounds lands this elevation on the target: look lower.
+                match lo {
+                    Some(l) if x - l.0 > 1e-9 => {
+                        x = 0.5 * (l.0 + x);
+                        continue;
+                    }
+                    _ => return Ok(None),
+                }
+            };
+            k = Some(kn);
+            vg = e.z[0];
+            let Some(gx) = g(&e) else { return Ok(None) };
+            if math::abs(gx) <= 0.5 * NET_EPS {
+                return Ok(Some(e));
+            }
+            if gx < 0.0 {
+                if x >= ab.max {
+                    return Ok(None);
+                }
+                lo = Some((x, gx, e.z[0]));
                 if side == -1 {
-                    if let Some(s) = slow.as_mut() {
-                        s.1 *= 0.5;
+                    if let Some(h) = hi.as_mut() {
+                        h.1 *= 0.5;
                     }
                 }
                 side = -1;
             } else {
-                if v >= vb.max {
-                    // Clears at full speed: not net-limited.
-                    return Ok(None);
+                if x <= ab.min {
+                    // Clears already at the lowest elevation.
+                    return Ok(Some(e));
                 }
-                slow = Some((v, gv, a, e));
+                hi = Some((x, gx, e.z[0], e));
                 if side == 1 {
-                    if let Some(f) = fast.as_mut() {
-                        f.1 *= 0.5;
+                    if let Some(l) = lo.as_mut() {
+                        l.1 *= 0.5;
                     }
                 }
                 side = 1;
             }
-            let next_v = match (fast, slow) {
-                (Some((vf, gf, _)), Some((vs, gs, _, _))) => {
-                    let span = vf - vs;
-                    let t = vs - gs * (vf - vs) / (gf - gs);
-                    t.max(vs + 1e-3 * span).min(vf - 1e-3 * span)
+            let next = match (lo, hi) {
+                (Some((xl, gl, _)), Some((xh, gh, _, _))) => {
+                    let span = xh - xl;
+                    if span < 1e-12 {
+                        return Ok(hi.map(|h| h.3));
+                    }
+                    (xl - gl * span / (gh - gl)).max(xl + 1e-3 * span).min(xh - 1e-3 * span)
                 }
-                _ => match first.take() {
-                    Some((vg, _)) => vb.clamp(vg),
-                    None => {
-                        let slope = match prev {
-                            Some((vp, gp)) if vp != v && gp != gv => (gv - gp) / (v - vp),
-                            _ => dg,
-                        };
-                        if !(slope != 0.0 && slope.is_finite()) {
-                            return Ok(None);
-                        }
-                        vb.clamp(v - gv / slope)
-                    }
-                },
-            };
-            let guess_a = first_a.take();
-            prev = Some((v, gv));
-            // Warm elevation for the next speed: follow the curve (dα/dv = −D_v/D_α). A
-            // speed too low to reach the target raises the floor and halves the step.
-            let mut next_v = next_v.max(floor);
-            let mut found = None;
-            for attempt in 0..6 {
-                let a_guess = match guess_a {
-                    Some(ga) if attempt == 0 => ab.clamp(ga),
-                    _ => ab.clamp(a - (next_v - v) * d_v / d_a),
-                };
-                match self.alpha_root(m, next_v, w, a_guess, k)? {
-                    Some(r) => {
-                        found = Some(r);
-                        break;
-                    }
-                    None => {
-                        floor = next_v;
-                        next_v = 0.5 * (next_v + v);
-                    }
+                _ => {
+                    let slope = match prev {
+                        Some((xp, gp)) if xp != x && gp != gx => (gx - gp) / (x - xp),
+                        _ => 5.0,
+                    };
+                    let step = -gx / slope.max(0.5);
+                    ab.clamp(x + step.clamp(-0.3, 0.3))
                 }
-            }
-            let Some((en, kn)) = found else {
-                return Ok(slow.map(|s| s.3));
             };
-            let Some(gn) = g(&en) else { return Ok(None) };
-            (e, k, gv) = (en, kn, gn);
+            prev = Some((x, gx));
+            x = next;
         }
-        Ok(slow.map(|s| s.3))
+        Ok(hi.map(|h| h.3))
     }
 
     /// Solves the coarse winner's active constraints on the exact flight: Newton on the

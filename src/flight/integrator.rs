@@ -2,7 +2,7 @@
 //! methods (midpoint and Heun) and classic fourth-order Runge–Kutta.
 
 use super::BallState;
-use crate::model::Forces;
+use crate::model::{Forces, Spin};
 
 /// A fixed-step one-step method for `ṗ = v`, `v̇ = a(v, ω)` (spin constant in flight).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -46,28 +46,29 @@ impl Integrator {
     /// Advances `s` by `h` seconds. Position is integrated with the same stages as velocity.
     #[inline]
     pub fn step(self, f: &Forces, s: &BallState, h: f64) -> BallState {
-        let (p, v, w) = (s.pos, s.vel, s.spin);
+        let (p, v) = (s.pos, s.vel);
+        let w = &Spin::new(f, s.spin);
         let (pos, vel) = match self {
-            Integrator::Euler => (p + v * h, v + f.accel(v, w) * h),
+            Integrator::Euler => (p + v * h, v + f.accel_spin(v, w) * h),
             Integrator::Midpoint => {
-                let vm = v + f.accel(v, w) * (0.5 * h);
-                (p + vm * h, v + f.accel(vm, w) * h)
+                let vm = v + f.accel_spin(v, w) * (0.5 * h);
+                (p + vm * h, v + f.accel_spin(vm, w) * h)
             }
             Integrator::Heun => {
-                let a1 = f.accel(v, w);
+                let a1 = f.accel_spin(v, w);
                 let vp = v + a1 * h;
-                let a2 = f.accel(vp, w);
+                let a2 = f.accel_spin(vp, w);
                 (p + (v + vp) * (0.5 * h), v + (a1 + a2) * (0.5 * h))
             }
             Integrator::Rk4 => {
                 let half = 0.5 * h;
-                let a1 = f.accel(v, w);
+                let a1 = f.accel_spin(v, w);
                 let v2 = v + a1 * half;
-                let a2 = f.accel(v2, w);
+                let a2 = f.accel_spin(v2, w);
                 let v3 = v + a2 * half;
-                let a3 = f.accel(v3, w);
+                let a3 = f.accel_spin(v3, w);
                 let v4 = v + a3 * h;
-                let a4 = f.accel(v4, w);
+                let a4 = f.accel_spin(v4, w);
                 let sixth = h / 6.0;
                 (
                     p + (v + (v2 + v3) * 2.0 + v4) * sixth,
@@ -75,6 +76,10 @@ impl Integrator {
                 )
             }
         };
-        BallState { pos, vel, spin: w }
+        BallState {
+            pos,
+            vel,
+            spin: s.spin,
+        }
     }
 }

@@ -71,8 +71,15 @@ impl Forces {
     /// Total acceleration (m/s²): gravity + drag + Magnus. Depends only on velocity and spin.
     #[inline]
     pub fn accel(&self, vel: DVec3, spin: DVec3) -> DVec3 {
+        self.accel_spin(vel, &Spin::new(self, spin))
+    }
+
+    /// [`Forces::accel`] with the spin's magnitude computed once for a whole step.
+    #[inline]
+    pub(crate) fn accel_spin(&self, vel: DVec3, spin: &Spin) -> DVec3 {
         let speed = vel.length();
-        let surface = spin.length() * self.radius;
+        let surface = spin.surface;
+        let spin = spin.vector;
         let cd = self.fit.drag(speed, surface);
         let denom = self.fit.l0 * surface + self.fit.l1 * speed;
         let mut a = vel * (-self.k * cd * speed);
@@ -81,5 +88,22 @@ impl Forces {
         }
         a.y -= self.gravity;
         a
+    }
+}
+
+/// A spin vector with its surface speed `|ω|·r` (m/s), computed once per step.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Spin {
+    pub vector: DVec3,
+    pub surface: f64,
+}
+
+impl Spin {
+    #[inline]
+    pub fn new(f: &Forces, vector: DVec3) -> Spin {
+        Spin {
+            vector,
+            surface: vector.length() * f.radius,
+        }
     }
 }

@@ -10,6 +10,7 @@ mod forces;
 
 pub use coefficients::AeroModel;
 pub use forces::Forces;
+pub(crate) use forces::Spin;
 
 use crate::error::{positive, Result};
 

@@ -1,0 +1,103 @@
+//! Every shot an aim method calls a hit, flown through the simulation `step` itself at 30,
+//! 60 and 144 Hz, lands within 1 mm of the target and clears the net by the margin.
+
+#[macro_use]
+mod common;
+
+use spinshot::aim::{aim, AimRequest, AimResult, Method, Status};
+use spinshot::court::Net;
+use spinshot::sim::{EventKind, LaunchOptions, SimConfig, Simulation};
+use spinshot::DVec3;
+
+/// Requests per method: the full 200+ natively, a subset on wasm (the same code, slower).
+const N: usize = if cfg!(target_arch = "wasm32") { 24 } else { 208 };
+
+/// Flies `r` through a simulation stepped with frames of `dt`; returns the first bounce
+/// point and the net-crossing clearance.
+fn fly(r: &AimResult, dt: f64) -> (DVec3, f64) {
+    let mut sim = Simulation::new(SimConfig::default()).unwrap();
+    let id = sim.launch(r.launch.state(sim.flight().radius()).unwrap(), LaunchOptions::default()).unwrap();
+    let mut clearance = f64::NAN;
+    for _ in 0..2000 {
+        sim.step(dt).unwrap();
+        for e in sim.events() {
+            match e.kind {
+                EventKind::NetCrossing { clearance: c } if e.ball == id => clearance = c,
+                EventKind::NetHit => panic!("a returned shot hit the net: {r:?}"),
+                EventKind::Bounce { .. } => return (e.point, clearance),
+                _ => {}
+            }
+        }
+    }
+    panic!("never bounced: {r:?}");
+}
+
+fn check(method: Method) -> (usize, usize) {
+    let cfg = SimConfig::default();
+    let margin = cfg.flight.physics.ball.radius;
+    let mut hits = 0;
+    let reqs = common::aim_requests(N, 41);
+    for req in &reqs {
+        let req = AimRequest { method, ..*req };
+        let r = aim(&cfg.flight, &cfg.net, &req).unwrap();
+        if r.status != Status::Hit {
+            continue;
+        }
+        hits += 1;
+        let target = DVec3::new(req.target.0, 0.0, req.target.1);
+        for dt in [1.0 / 30.0, 1.0 / 60.0, 1.0 / 144.0] {
+            let (p, clearance) = fly(&r, dt);
+            assert!((p - target).length() < 1e-3, "{method:?} missed by {} m: {req:?}", (p - target).length());
+            assert!(clearance >= margin - 1e-9, "{method:?} cleared the net by {clearance} < {margin}: {req:?}");
+        }
+    }
+    (hits, reqs.len())
+}
+
+spin_test! {
+    fn fast_hits_are_exact() {
+        let (hits, n) = check(Method::Fast);
+        eprintln!("fast: {hits}/{n} hits");
+        assert!(hits * 10 >= n * 9, "fast hit only {hits}/{n}");
+    }
+}
+
+spin_test! {
+    fn nested_hits_are_exact() {
+        let (hits, n) = check(Method::Nested);
+        eprintln!("nested: {hits}/{n} hits");
+        assert!(hits * 2 >= n, "nested hit only {hits}/{n}");
+    }
+}
+
+spin_test! {
+    fn penalty_hits_are_exact() {
+        let (hits, n) = check(Method::Penalty);
+        eprintln!("penalty: {hits}/{n} hits");
+        assert!(hits * 2 >= n, "penalty hit only {hits}/{n}");
+    }
+}
+
+spin_test! {
+    /// The aim honours the simulation's own configuration: with Euler at 1/30 s, the shot it
+    /// returns lands on the target when that simulation flies it.
+    fn aims_for_the_configured_integrator() {
+        let mut cfg = SimConfig::default();
+        cfg.flight.integrator = spinshot::flight::Integrator::Euler;
+        cfg.flight.step = 1.0 / 30.0;
+        let req = AimRequest { target: (1.0, 7.0), ..AimRequest::default() };
+        let r = aim(&cfg.flight, &cfg.net, &req).unwrap();
+        assert_eq!(r.status, Status::Hit);
+        let mut sim = Simulation::new(cfg).unwrap();
+        sim.launch(r.launch.state(0.0335).unwrap(), LaunchOptions::default()).unwrap();
+        let mut landed = None;
+        while landed.is_none() {
+            sim.step(1.0 / 60.0).unwrap();
+            landed = sim.events().iter().find(|e| matches!(e.kind, EventKind::Bounce { .. })).map(|e| e.point);
+        }
+        assert!((landed.unwrap() - DVec3::new(1.0, 0.0, 7.0)).length() < 1e-3);
+        // The default (Heun 1/120) shot would miss under Euler 1/30 by far more.
+        let r_default = aim(&SimConfig::default().flight, &Net::singles(), &req).unwrap();
+        assert!((r_default.shot.elevation - r.shot.elevation).abs() > 1e-4 || (r_default.shot.speed - r.shot.speed).abs() > 1e-3);
+    }
+}
