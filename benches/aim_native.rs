@@ -13,7 +13,9 @@ use std::time::Instant;
 pub fn requests() -> Vec<AimRequest> {
     let mut s: u64 = 0x5eed;
     let mut rnd = move |lo: f64, hi: f64| {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         lo + (hi - lo) * ((s >> 11) as f64 / (1u64 << 53) as f64)
     };
     let d = |x: f64| x.to_radians();
@@ -24,25 +26,46 @@ pub fn requests() -> Vec<AimRequest> {
                 0 => (
                     DVec3::new(rnd(-1.0, 1.0), rnd(2.5, 2.9), -11.885),
                     (rnd(0.3, 3.8), rnd(3.0, 6.2)),
-                    Bounds { speed: Range::new(25.0, 60.0), elevation: Range::new(d(-12.0), d(10.0)), spin: Range::new(-100.0, 400.0) },
+                    Bounds {
+                        speed: Range::new(25.0, 60.0),
+                        elevation: Range::new(d(-12.0), d(10.0)),
+                        spin: Range::new(-100.0, 400.0),
+                    },
                 ),
                 1 => (
                     DVec3::new(rnd(-3.0, 3.0), rnd(0.6, 1.4), rnd(-13.0, -10.0)),
                     (rnd(-3.8, 3.8), rnd(4.0, 11.0)),
-                    Bounds { speed: Range::new(10.0, 45.0), elevation: Range::new(d(-10.0), d(35.0)), spin: Range::new(-300.0, 500.0) },
+                    Bounds {
+                        speed: Range::new(10.0, 45.0),
+                        elevation: Range::new(d(-10.0), d(35.0)),
+                        spin: Range::new(-300.0, 500.0),
+                    },
                 ),
                 2 => (
                     DVec3::new(rnd(-2.0, 2.0), rnd(0.5, 1.2), rnd(-11.0, -7.0)),
                     (rnd(-3.0, 3.0), rnd(9.0, 11.5)),
-                    Bounds { speed: Range::new(8.0, 30.0), elevation: Range::new(d(25.0), d(60.0)), spin: Range::new(-100.0, 400.0) },
+                    Bounds {
+                        speed: Range::new(8.0, 30.0),
+                        elevation: Range::new(d(25.0), d(60.0)),
+                        spin: Range::new(-100.0, 400.0),
+                    },
                 ),
                 _ => (
                     DVec3::new(rnd(-2.0, 2.0), rnd(0.4, 1.0), rnd(-9.0, -4.0)),
                     (rnd(-3.0, 3.0), rnd(0.8, 3.0)),
-                    Bounds { speed: Range::new(5.0, 25.0), elevation: Range::new(d(0.0), d(40.0)), spin: Range::new(-450.0, 0.0) },
+                    Bounds {
+                        speed: Range::new(5.0, 25.0),
+                        elevation: Range::new(d(0.0), d(40.0)),
+                        spin: Range::new(-450.0, 0.0),
+                    },
                 ),
             };
-            AimRequest { contact, target, bounds, ..AimRequest::default() }
+            AimRequest {
+                contact,
+                target,
+                bounds,
+                ..AimRequest::default()
+            }
         })
         .collect()
 }
@@ -83,5 +106,8 @@ fn main() {
             reqs.len()
         );
     }
-    println!("{{\"target\":\"native\",\"nested_over_fast_median\":{:.1}}}", medians[1] / medians[0]);
+    println!(
+        "{{\"target\":\"native\",\"nested_over_fast_median\":{:.1}}}",
+        medians[1] / medians[0]
+    );
 }

@@ -20,7 +20,9 @@ fn list(args: &[String], name: &str, n: usize) -> Result<Option<Vec<f64>>, Strin
     let v: Result<Vec<f64>, _> = s.split(',').map(|x| x.trim().parse::<f64>()).collect();
     match v {
         Ok(v) if v.len() == n => Ok(Some(v)),
-        _ => Err(format!("{name} expects {n} comma-separated numbers, got {s:?}")),
+        _ => Err(format!(
+            "{name} expects {n} comma-separated numbers, got {s:?}"
+        )),
     }
 }
 

@@ -10,13 +10,22 @@ use spinshot::sim::{EventKind, LaunchOptions, SimConfig, Simulation};
 use spinshot::DVec3;
 
 /// Requests per method: the full 200+ natively, a subset on wasm (the same code, slower).
-const N: usize = if cfg!(target_arch = "wasm32") { 24 } else { 208 };
+const N: usize = if cfg!(target_arch = "wasm32") {
+    24
+} else {
+    208
+};
 
 /// Flies `r` through a simulation stepped with frames of `dt`; returns the first bounce
 /// point and the net-crossing clearance.
 fn fly(r: &AimResult, dt: f64) -> (DVec3, f64) {
     let mut sim = Simulation::new(SimConfig::default()).unwrap();
-    let id = sim.launch(r.launch.state(sim.flight().radius()).unwrap(), LaunchOptions::default()).unwrap();
+    let id = sim
+        .launch(
+            r.launch.state(sim.flight().radius()).unwrap(),
+            LaunchOptions::default(),
+        )
+        .unwrap();
     let mut clearance = f64::NAN;
     for _ in 0..2000 {
         sim.step(dt).unwrap();
@@ -47,8 +56,15 @@ fn check(method: Method) -> (usize, usize) {
         let target = DVec3::new(req.target.0, 0.0, req.target.1);
         for dt in [1.0 / 30.0, 1.0 / 60.0, 1.0 / 144.0] {
             let (p, clearance) = fly(&r, dt);
-            assert!((p - target).length() < 1e-3, "{method:?} missed by {} m: {req:?}", (p - target).length());
-            assert!(clearance >= margin - 1e-9, "{method:?} cleared the net by {clearance} < {margin}: {req:?}");
+            assert!(
+                (p - target).length() < 1e-3,
+                "{method:?} missed by {} m: {req:?}",
+                (p - target).length()
+            );
+            assert!(
+                clearance >= margin - 1e-9,
+                "{method:?} cleared the net by {clearance} < {margin}: {req:?}"
+            );
         }
     }
     (hits, reqs.len())

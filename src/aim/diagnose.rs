@@ -22,15 +22,27 @@ pub(crate) fn closest(p: &mut FlightProblem) -> (Reason, Option<Eval>) {
         for j in 0..GRID[1] {
             for k in 0..GRID[2] {
                 let at = |r: super::Range, n: usize, i: usize| {
-                    if n == 1 { r.min } else { r.at(i as f64 / (n - 1) as f64) }
+                    if n == 1 {
+                        r.min
+                    } else {
+                        r.at(i as f64 / (n - 1) as f64)
+                    }
                 };
-                let z = [at(b[0], GRID[0], i), at(b[1], GRID[1], j), at(b[2], GRID[2], k)];
+                let z = [
+                    at(b[0], GRID[0], i),
+                    at(b[1], GRID[1], j),
+                    at(b[2], GRID[2], k),
+                ];
                 let Ok(Some(e)) = p.evaluate(z) else { continue };
                 if closer(&best_any, &e) {
                     best_any = Some(e);
                 }
                 if e.clears() {
-                    if e.miss(target) < 0.0 { short = true } else { long = true }
+                    if e.miss(target) < 0.0 {
+                        short = true
+                    } else {
+                        long = true
+                    }
                     if closer(&best_clear, &e) {
                         best_clear = Some(e);
                     }

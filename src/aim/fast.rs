@@ -290,7 +290,11 @@ impl<P: ShotProblem> Fast<'_, P> {
                 return self.kink(&a, &b, best);
             }
             let span = b.w - a.w;
-            let w = if ga != gb { a.w - ga * span / (gb - ga) } else { a.w + 0.5 * span }
+            let w = if ga != gb {
+                a.w - ga * span / (gb - ga)
+            } else {
+                a.w + 0.5 * span
+            }
             .max(a.w + 0.02 * span)
             .min(b.w - 0.02 * span);
             let Some(m) = self.sloped(w, piece, best)? else {
@@ -418,7 +422,8 @@ impl<P: ShotProblem> Fast<'_, P> {
             LowRoot::Root(e) => Some((e, Kind::SpeedMax)),
             LowRoot::LongAtMin => {
                 let warm_v = self.warm.map(|(v, _)| v);
-                self.speed_root(m, ab.min, w, warm_v)?.map(|e| (e, Kind::AlphaMin))
+                self.speed_root(m, ab.min, w, warm_v)?
+                    .map(|e| (e, Kind::AlphaMin))
             }
             LowRoot::Short => None,
         };
@@ -430,17 +435,14 @@ impl<P: ShotProblem> Fast<'_, P> {
                     .parabola_guess(&e)
                     .map(|(v, a)| (a, v))
                     .unwrap_or((e.z[1] + 0.05, e.z[0]));
-                self.net_solve(m, w, lo, guess)?.map(|n| point(n, Kind::Net))
+                self.net_solve(m, w, lo, guess)?
+                    .map(|n| point(n, Kind::Net))
             }
             None => None,
         };
         if let Some(p) = found {
             self.warm = Some((p.e.z[0], p.e.z[1]));
             self.warm_kind = Some((p.e.z[0], p.e.z[1], p.kind, w));
-        }
-        #[cfg(feature = "std")]
-        if std::env::var("FAST_DEBUG").is_ok() {
-            std::eprintln!("frontier {m:?} w={w:.3} -> {:?} flights={}", found.map(|p| (p.kind, p.e.time, p.e.z)), self.p.flights());
         }
         Ok(found)
     }
@@ -485,7 +487,8 @@ impl<P: ShotProblem> Fast<'_, P> {
         let mut x = if guess > ab.min { guess } else { ab.at(0.1) };
         for _ in 0..30 {
             let Some(e) = self.eval(m, [v, x, w])? else {
-                let r = self.regula_falsi(m, lo, flo, x, f64::INFINITY, |s, a| s.eval(m, [v, a, w]))?;
+                let r =
+                    self.regula_falsi(m, lo, flo, x, f64::INFINITY, |s, a| s.eval(m, [v, a, w]))?;
                 return Ok(r.map_or(LowRoot::Short, LowRoot::Root));
             };
             let mx = e.miss(target);
@@ -585,11 +588,14 @@ impl<P: ShotProblem> Fast<'_, P> {
                         if m_lo > 0.0 {
                             return Ok(None);
                         }
-                        return self.regula_falsi(m, vb.min, m_lo, v, mv, |s, x| s.eval(m, [x, a, w]));
+                        return self
+                            .regula_falsi(m, vb.min, m_lo, v, mv, |s, x| s.eval(m, [x, a, w]));
                     }
                     return Ok(None);
                 }
-                let m_hi = self.eval(m, [vb.max, a, w])?.map_or(f64::INFINITY, |e| e.miss(target));
+                let m_hi = self
+                    .eval(m, [vb.max, a, w])?
+                    .map_or(f64::INFINITY, |e| e.miss(target));
                 return self.regula_falsi(m, v, mv, vb.max, m_hi, |s, x| s.eval(m, [x, a, w]));
             }
         }
@@ -603,7 +609,9 @@ impl<P: ShotProblem> Fast<'_, P> {
         if m_lo > 0.0 {
             return Ok(None);
         }
-        let m_hi = self.eval(m, [vb.max, a, w])?.map_or(f64::INFINITY, |e| e.miss(target));
+        let m_hi = self
+            .eval(m, [vb.max, a, w])?
+            .map_or(f64::INFINITY, |e| e.miss(target));
         self.regula_falsi(m, vb.min, m_lo, vb.max, m_hi, |s, v| s.eval(m, [v, a, w]))
     }
 
@@ -689,14 +697,23 @@ impl<P: ShotProblem> Fast<'_, P> {
     /// The speed that lands elevation `a` on the target at spin `w`: secant steps from the
     /// guess `v0` (with slope `k` m per m/s when known), falling back to the bracketing
     /// [`Fast::speed_root`]. Range grows with speed, so the root is unique.
-    fn speed_root_near(&mut self, m: Model, a: f64, w: f64, v0: f64, k: Option<f64>) -> R<Option<(Eval, f64)>> {
+    fn speed_root_near(
+        &mut self,
+        m: Model,
+        a: f64,
+        w: f64,
+        v0: f64,
+        k: Option<f64>,
+    ) -> R<Option<(Eval, f64)>> {
         let vb = self.bounds()[0];
         let target = self.p.target();
         let eps = self.eps_of(m);
         let v0 = vb.clamp(v0);
         if let Some(mut e) = self.eval(m, [v0, a, w])? {
             let (mut x, mut f) = (v0, e.miss(target));
-            let mut k = k.filter(|k| *k > 0.0).unwrap_or_else(|| 2.0 * e.distance / v0.max(1.0));
+            let mut k = k
+                .filter(|k| *k > 0.0)
+                .unwrap_or_else(|| 2.0 * e.distance / v0.max(1.0));
             for _ in 0..6 {
                 if math::abs(f) <= eps {
                     return Ok(Some((e, k)));
@@ -706,16 +723,20 @@ impl<P: ShotProblem> Fast<'_, P> {
                     // Pinned on a speed bound that the root lies beyond.
                     return Ok(None);
                 }
-                let Some(en) = self.eval(m, [xn, a, w])? else { break };
+                let Some(en) = self.eval(m, [xn, a, w])? else {
+                    break;
+                };
                 let fnew = en.miss(target);
                 let kn = (fnew - f) / (xn - x);
-                if !(kn > 0.0) {
+                if kn.is_nan() || kn <= 0.0 {
                     break;
                 }
                 (x, f, k, e) = (xn, fnew, kn, en);
             }
         }
-        Ok(self.speed_root(m, a, w, None)?.map(|e| (e, 2.0 * e.distance / e.z[0].max(1.0))))
+        Ok(self
+            .speed_root(m, a, w, None)?
+            .map(|e| (e, 2.0 * e.distance / e.z[0].max(1.0))))
     }
 
     /// The fastest point of the landing curve at spin `w` that clears the net exactly.
@@ -795,7 +816,9 @@ impl<P: ShotProblem> Fast<'_, P> {
                     if span < 1e-12 {
                         return Ok(hi.map(|h| h.3));
                     }
-                    (xl - gl * span / (gh - gl)).max(xl + 1e-3 * span).min(xh - 1e-3 * span)
+                    (xl - gl * span / (gh - gl))
+                        .max(xl + 1e-3 * span)
+                        .min(xh - 1e-3 * span)
                 }
                 _ => {
                     let slope = match prev {
@@ -825,7 +848,9 @@ impl<P: ShotProblem> Fast<'_, P> {
                 _ => e.clearance.map(|c| [e.miss(target), c - NET_EPS]),
             }
         };
-        let Some(fc) = resid(&p.e) else { return Ok(None) };
+        let Some(fc) = resid(&p.e) else {
+            return Ok(None);
+        };
         let mut jac = [[1.0, 0.0], [0.0, 1.0]];
         for (j, &i) in vars.iter().enumerate() {
             let r = b[i];
@@ -833,14 +858,22 @@ impl<P: ShotProblem> Fast<'_, P> {
             let h = if p.e.z[i] + mag <= r.max { mag } else { -mag };
             let mut z = p.e.z;
             z[i] += h;
-            let Some(ep) = self.eval(Model::Coarse, z)? else { return Ok(None) };
-            let Some(fp) = resid(&ep) else { return Ok(None) };
+            let Some(ep) = self.eval(Model::Coarse, z)? else {
+                return Ok(None);
+            };
+            let Some(fp) = resid(&ep) else {
+                return Ok(None);
+            };
             jac[0][j] = (fp[0] - fc[0]) / h;
             jac[1][j] = if n == 2 { (fp[1] - fc[1]) / h } else { 0.0 };
         }
         let mut z = p.e.z;
-        let Some(mut e) = self.eval(Model::Exact, z)? else { return Ok(None) };
-        let Some(mut f) = resid(&e) else { return Ok(None) };
+        let Some(mut e) = self.eval(Model::Exact, z)? else {
+            return Ok(None);
+        };
+        let Some(mut f) = resid(&e) else {
+            return Ok(None);
+        };
         for _ in 0..8 {
             if math::abs(f[0]) <= self.eps && e.clears() {
                 return Ok(Some(e));
@@ -867,9 +900,14 @@ impl<P: ShotProblem> Fast<'_, P> {
                 }
                 zn[i] = b[i].clamp(z[i] + dx[j]);
             }
-            let Some(en) = self.eval(Model::Exact, zn)? else { return Ok(None) };
-            let Some(fnew) = resid(&en) else { return Ok(None) };
-            let s: [f64; 2] = core::array::from_fn(|j| if j < n { zn[vars[j]] - z[vars[j]] } else { 0.0 });
+            let Some(en) = self.eval(Model::Exact, zn)? else {
+                return Ok(None);
+            };
+            let Some(fnew) = resid(&en) else {
+                return Ok(None);
+            };
+            let s: [f64; 2] =
+                core::array::from_fn(|j| if j < n { zn[vars[j]] - z[vars[j]] } else { 0.0 });
             let ss = s[0] * s[0] + s[1] * s[1];
             if ss == 0.0 {
                 return Ok(None);
@@ -905,10 +943,12 @@ impl<P: ShotProblem> Fast<'_, P> {
                 (SpeedMax, AlphaMin) | (AlphaMin, SpeedMax) => s
                     .eval(Model::Coarse, [vb.max, ab.min, w])?
                     .map(|e| (-e.miss(s.p.target()), e)),
-                (SpeedMax, Net) | (Net, SpeedMax) => match s.low_root(Model::Coarse, vb.max, w, guess)? {
-                    LowRoot::Root(e) => e.clearance.map(|c| (c - NET_EPS, e)),
-                    _ => None,
-                },
+                (SpeedMax, Net) | (Net, SpeedMax) => {
+                    match s.low_root(Model::Coarse, vb.max, w, guess)? {
+                        LowRoot::Root(e) => e.clearance.map(|c| (c - NET_EPS, e)),
+                        _ => None,
+                    }
+                }
                 _ => s
                     .speed_root(Model::Coarse, ab.min, w, Some(guess))?
                     .and_then(|e| e.clearance.map(|c| (c - NET_EPS, e))),
@@ -918,22 +958,31 @@ impl<P: ShotProblem> Fast<'_, P> {
         if kind == AlphaMin {
             ends = [(a.w, a.e.z[0]), (b.w, b.e.z[0])];
         }
-        let (Some((mut sa, _)), Some((mut sb, _))) =
-            (switch(self, ends[0].0, ends[0].1)?, switch(self, ends[1].0, ends[1].1)?)
-        else {
+        let (Some((mut sa, _)), Some((mut sb, _))) = (
+            switch(self, ends[0].0, ends[0].1)?,
+            switch(self, ends[1].0, ends[1].1)?,
+        ) else {
             return Ok(());
         };
         let (mut lo, mut hi) = (a.w, b.w);
         if sa * sb > 0.0 {
             return Ok(());
         }
-        let tol = if free == Free::Spin { COARSE_EPS } else { 0.5 * NET_EPS };
+        let tol = if free == Free::Spin {
+            COARSE_EPS
+        } else {
+            0.5 * NET_EPS
+        };
         let mut guess = ends[0].1;
         let mut side = 0i8;
         for _ in 0..16 {
             let span = hi - lo;
-            let w = (lo - sa * span / (sb - sa)).max(lo + 1e-3 * span).min(hi - 1e-3 * span);
-            let Some((sw, e)) = switch(self, w, guess)? else { return Ok(()) };
+            let w = (lo - sa * span / (sb - sa))
+                .max(lo + 1e-3 * span)
+                .min(hi - 1e-3 * span);
+            let Some((sw, e)) = switch(self, w, guess)? else {
+                return Ok(());
+            };
             guess = if kind == AlphaMin { e.z[0] } else { e.z[1] };
             if math::abs(sw) <= tol || span < 1e-9 {
                 if e.clears() || free == Free::Spin {

@@ -268,7 +268,10 @@ impl AimRequest {
                 reason: "the contact point must be above the court by more than the ball's radius",
             });
         }
-        if self.contact.z == 0.0 || self.target.1 == 0.0 || Side::of(self.contact.z) == Side::of(self.target.1) {
+        if self.contact.z == 0.0
+            || self.target.1 == 0.0
+            || Side::of(self.contact.z) == Side::of(self.target.1)
+        {
             return Err(Error::Geometry {
                 field: "target",
                 reason: "the target must be on the other side of the net from the contact point",

@@ -17,7 +17,7 @@ use crate::math;
 
 /// Number of fixed elevations tried.
 pub const ANGLES: usize = 8;
-const SPEED_ITERS: u32 = 40;
+const SPEED_ITERS: u32 = 60;
 const TERNARY_ITERS: u32 = 40;
 const BISECT_ITERS: u32 = 60;
 
@@ -55,7 +55,11 @@ fn run<P: ShotProblem>(
     let n = if ab.width() == 0.0 { 1 } else { ANGLES };
     for k in 0..n {
         *iterations += 1;
-        let a = if n == 1 { ab.min } else { ab.at(k as f64 / (n - 1) as f64) };
+        let a = if n == 1 {
+            ab.min
+        } else {
+            ab.at(k as f64 / (n - 1) as f64)
+        };
         // Shortest landing at speed v over the spin bounds (x̄ concave in ω: at an end).
         let shortest = |p: &mut P, v: f64| -> Result<(f64, f64), OutOfBudget> {
             let (d0, _) = distance(p, [v, a, wb.min])?;
@@ -74,14 +78,16 @@ fn run<P: ShotProblem>(
         } else {
             let (mut lo, mut hi) = (vb.min, vb.max);
             for _ in 0..SPEED_ITERS {
-                if hi - lo < 1e-4 {
-                    break;
-                }
                 let mid = 0.5 * (lo + hi);
-                if shortest(p, mid)?.0 <= x_t {
+                let d = shortest(p, mid)?.0;
+                if d <= x_t {
                     lo = mid;
                 } else {
                     hi = mid;
+                }
+                // Done when the shortest landing is on the target, or the interval is spent.
+                if math::abs(d - x_t) <= tol * 0.01 || hi - lo < 1e-12 {
+                    break;
                 }
             }
             lo

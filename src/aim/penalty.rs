@@ -15,7 +15,9 @@
 //! else from the best point of a coarse grid. The best on-target, net-clearing point visited
 //! is returned.
 
-use super::{is_hit, keep_best, nested, Eval, OutOfBudget, Range, ShotProblem, SolverOutput, Termination};
+use super::{
+    is_hit, keep_best, nested, Eval, OutOfBudget, Range, ShotProblem, SolverOutput, Termination,
+};
 
 /// Penalty coefficient for missing the target, s/m².
 pub const R_TARGET: f64 = 1000.0;
@@ -59,7 +61,13 @@ impl<P: ShotProblem> Penalty<'_, P> {
 
     fn u(&self, z: [f64; 3]) -> [f64; 3] {
         let b = self.p.bounds();
-        let f = |r: Range, x: f64| if r.width() > 0.0 { (x - r.min) / r.width() } else { 0.0 };
+        let f = |r: Range, x: f64| {
+            if r.width() > 0.0 {
+                (x - r.min) / r.width()
+            } else {
+                0.0
+            }
+        };
         [f(b[0], z[0]), f(b[1], z[1]), f(b[2], z[2])]
     }
 
@@ -77,7 +85,11 @@ impl<P: ShotProblem> Penalty<'_, P> {
     fn f(&self, e: &Option<Eval>) -> f64 {
         let Some(e) = e else { return f64::INFINITY };
         let miss = e.miss(self.p.target());
-        let pt = if miss.abs() < self.tol { 0.0 } else { R_TARGET * miss * miss };
+        let pt = if miss.abs() < self.tol {
+            0.0
+        } else {
+            R_TARGET * miss * miss
+        };
         let pn = match e.clearance {
             Some(c) if c >= 0.0 => 0.0,
             Some(c) => R_NET * (1.0 - c),
@@ -97,10 +109,16 @@ impl<P: ShotProblem> Penalty<'_, P> {
                 continue;
             }
             // Step inwards from the upper bound.
-            let h = if u[i] + FD_STEP > 1.0 { -FD_STEP } else { FD_STEP };
+            let h = if u[i] + FD_STEP > 1.0 {
+                -FD_STEP
+            } else {
+                FD_STEP
+            };
             let mut up = u;
             up[i] += h;
-            let Some(ep) = self.fly(up)? else { return Ok(None) };
+            let Some(ep) = self.fly(up)? else {
+                return Ok(None);
+            };
             let mut d = (ep.time - e.time) / h;
             if miss.abs() >= self.tol {
                 d += 2.0 * R_TARGET * miss * (ep.distance - e.distance) / h;
@@ -138,7 +156,11 @@ impl<P: ShotProblem> Penalty<'_, P> {
         Ok(best.map(|(u, e, _)| (u, e)))
     }
 
-    fn run(&mut self, start: Option<Eval>, iterations: &mut u32) -> Result<Termination, OutOfBudget> {
+    fn run(
+        &mut self,
+        start: Option<Eval>,
+        iterations: &mut u32,
+    ) -> Result<Termination, OutOfBudget> {
         let (mut u, mut e) = match start {
             Some(e) => (self.u(e.z), e),
             None => match self.start_from_grid()? {
@@ -150,7 +172,9 @@ impl<P: ShotProblem> Penalty<'_, P> {
         let mut step = 0.1;
         for _ in 0..MAX_ITERS {
             *iterations += 1;
-            let Some(g) = self.gradient(u, &e)? else { break };
+            let Some(g) = self.gradient(u, &e)? else {
+                break;
+            };
             let mut accepted = false;
             for _ in 0..30 {
                 let un = [
@@ -176,7 +200,11 @@ impl<P: ShotProblem> Penalty<'_, P> {
                 step *= 0.5;
             }
             if !accepted || step < 1e-14 {
-                return Ok(if self.best.is_some() { Termination::Converged } else { Termination::Infeasible });
+                return Ok(if self.best.is_some() {
+                    Termination::Converged
+                } else {
+                    Termination::Infeasible
+                });
             }
         }
         Ok(Termination::IterationLimit)

@@ -91,22 +91,50 @@ pub fn aim_requests(n: usize, seed: u64) -> Vec<spinshot::aim::AimRequest> {
                 0 => (
                     DVec3::new(rng.range(-1.0, 1.0), rng.range(2.5, 2.9), -11.885),
                     (rng.range(-3.8, 3.8), rng.range(2.5, 6.2)),
-                    Bounds { speed: Range::new(25.0, 60.0), elevation: Range::new(d(-12.0), d(10.0)), spin: Range::new(-100.0, 400.0) },
+                    Bounds {
+                        speed: Range::new(25.0, 60.0),
+                        elevation: Range::new(d(-12.0), d(10.0)),
+                        spin: Range::new(-100.0, 400.0),
+                    },
                 ),
                 1 => (
-                    DVec3::new(rng.range(-3.5, 3.5), rng.range(0.5, 1.5), rng.range(-13.0, -9.5)),
+                    DVec3::new(
+                        rng.range(-3.5, 3.5),
+                        rng.range(0.5, 1.5),
+                        rng.range(-13.0, -9.5),
+                    ),
                     (rng.range(-3.9, 3.9), rng.range(3.0, 11.2)),
-                    Bounds { speed: Range::new(10.0, 45.0), elevation: Range::new(d(-10.0), d(35.0)), spin: Range::new(-300.0, 500.0) },
+                    Bounds {
+                        speed: Range::new(10.0, 45.0),
+                        elevation: Range::new(d(-10.0), d(35.0)),
+                        spin: Range::new(-300.0, 500.0),
+                    },
                 ),
                 2 => (
-                    DVec3::new(rng.range(-2.0, 2.0), rng.range(0.5, 1.3), rng.range(-11.5, -6.0)),
+                    DVec3::new(
+                        rng.range(-2.0, 2.0),
+                        rng.range(0.5, 1.3),
+                        rng.range(-11.5, -6.0),
+                    ),
                     (rng.range(-3.5, 3.5), rng.range(8.0, 11.5)),
-                    Bounds { speed: Range::new(8.0, 30.0), elevation: Range::new(d(25.0), d(60.0)), spin: Range::new(-100.0, 400.0) },
+                    Bounds {
+                        speed: Range::new(8.0, 30.0),
+                        elevation: Range::new(d(25.0), d(60.0)),
+                        spin: Range::new(-100.0, 400.0),
+                    },
                 ),
                 _ => (
-                    DVec3::new(rng.range(-2.5, 2.5), rng.range(0.4, 1.1), rng.range(-9.0, -3.0)),
+                    DVec3::new(
+                        rng.range(-2.5, 2.5),
+                        rng.range(0.4, 1.1),
+                        rng.range(-9.0, -3.0),
+                    ),
                     (rng.range(-3.5, 3.5), rng.range(0.6, 3.0)),
-                    Bounds { speed: Range::new(4.0, 25.0), elevation: Range::new(d(0.0), d(45.0)), spin: Range::new(-450.0, 50.0) },
+                    Bounds {
+                        speed: Range::new(4.0, 25.0),
+                        elevation: Range::new(d(0.0), d(45.0)),
+                        spin: Range::new(-450.0, 50.0),
+                    },
                 ),
             };
             if tight {
@@ -120,11 +148,19 @@ pub fn aim_requests(n: usize, seed: u64) -> Vec<spinshot::aim::AimRequest> {
                 b.spin = shrink(b.spin, 0.3, &mut rng);
             }
             let (contact, target) = if far {
-                (DVec3::new(-contact.x, contact.y, -contact.z), (-target.0, -target.1))
+                (
+                    DVec3::new(-contact.x, contact.y, -contact.z),
+                    (-target.0, -target.1),
+                )
             } else {
                 (contact, target)
             };
-            AimRequest { contact, target, bounds: b, ..AimRequest::default() }
+            AimRequest {
+                contact,
+                target,
+                bounds: b,
+                ..AimRequest::default()
+            }
         })
         .collect()
 }

@@ -1,0 +1,190 @@
+//! The solvers on problems with known answers (drag-free flight, closed forms), through the
+//! `ShotProblem` trait, independent of the flight integrator.
+
+#[macro_use]
+mod common;
+
+use spinshot::aim::{
+    fast, is_hit, nested, penalty, Eval, Geometry, OutOfBudget, Range, ShotProblem,
+};
+use spinshot::DVec3;
+
+/// Drag-free flight from height `h` above the landing level, gravity `g·(1 + c·ω/1000)`
+/// (spin acts as extra or reduced gravity), a net of required height `net_h` at `net_d`.
+struct Vacuum {
+    h: f64,
+    x: f64,
+    net_d: f64,
+    net_h: f64,
+    c: f64,
+    bounds: [Range; 3],
+    flights: u32,
+    cap: u32,
+}
+
+impl Vacuum {
+    fn g(&self, w: f64) -> f64 {
+        9.81 * (1.0 + self.c * w / 1000.0)
+    }
+}
+
+impl ShotProblem for Vacuum {
+    fn bounds(&self) -> [Range; 3] {
+        self.bounds
+    }
+    fn target(&self) -> f64 {
+        self.x
+    }
+    fn evaluate(&mut self, z: [f64; 3]) -> Result<Option<Eval>, OutOfBudget> {
+        if self.flights >= self.cap {
+            return Err(OutOfBudget);
+        }
+        self.flights += 1;
+        let [v, a, w] = z;
+        let g = self.g(w);
+        let (vx, vy) = (v * a.cos(), v * a.sin());
+        let t = (vy + (vy * vy + 2.0 * g * self.h).sqrt()) / g;
+        let d = vx * t;
+        let clearance = if d >= self.net_d && vx > 0.0 {
+            let tn = self.net_d / vx;
+            Some(self.h + vy * tn - 0.5 * g * tn * tn - self.net_h)
+        } else {
+            None
+        };
+        Ok(Some(Eval {
+            z,
+            distance: d,
+            time: t,
+            clearance,
+            landing: DVec3::new(0.0, 0.0, d),
+        }))
+    }
+    fn geometry(&self) -> Option<Geometry> {
+        Some(Geometry {
+            height: self.h,
+            net_distance: self.net_d,
+            net_height: self.net_h,
+        })
+    }
+    fn flights(&self) -> u32 {
+        self.flights
+    }
+    fn remaining(&self) -> u32 {
+        self.cap - self.flights
+    }
+}
+
+fn problem_a() -> Vacuum {
+    Vacuum {
+        h: 1.0,
+        x: 20.0,
+        net_d: 10.0,
+        net_h: -10.0, // never in the way
+        c: 0.3,
+        bounds: [
+            Range::new(10.0, 40.0),
+            Range::new(-0.2, 0.6),
+            Range::new(-300.0, 500.0),
+        ],
+        flights: 0,
+        cap: 100_000,
+    }
+}
+
+/// Optimum of problem A: full speed, least gravity (most backspin), low root.
+fn optimum_a(p: &Vacuum) -> (f64, f64) {
+    let v = p.bounds[0].max;
+    let g = p.g(p.bounds[2].min);
+    let a2 = g * p.x * p.x / (2.0 * v * v);
+    let t = (p.x - (p.x * p.x - 4.0 * a2 * (a2 - p.h)).sqrt()) / (2.0 * a2);
+    let alpha = t.atan();
+    (p.x / (v * alpha.cos()), alpha)
+}
+
+fn problem_b() -> Vacuum {
+    Vacuum {
+        h: 0.5,
+        x: 18.0,
+        net_d: 9.0,
+        net_h: 1.2,
+        c: 0.0,
+        bounds: [
+            Range::new(10.0, 60.0),
+            Range::new(-0.2, 0.6),
+            Range::new(-300.0, 500.0),
+        ],
+        flights: 0,
+        cap: 100_000,
+    }
+}
+
+/// Optimum of problem B: the parabola through the net point and the target.
+fn optimum_b(p: &Vacuum) -> (f64, f64, f64) {
+    let (h, x, d, hn) = (p.h, p.x, p.net_d, p.net_h);
+    let k = (-h - x * (hn - h) / d) / (x * (d - x));
+    let t = (hn - h + k * d * d) / d;
+    let v = (9.81 * (1.0 + t * t) / (2.0 * k)).sqrt();
+    let alpha = t.atan();
+    (x / (v * alpha.cos()), v, alpha)
+}
+
+spin_test! {
+    fn fast_finds_the_known_optimum_without_net() {
+        let mut p = problem_a();
+        let (t_opt, a_opt) = optimum_a(&p);
+        let out = fast::solve(&mut p, 1e-4);
+        let e = out.best.expect("a hit");
+        assert!(is_hit(&e, p.x, 1e-4));
+        assert!((e.time - t_opt).abs() < 1e-6 * t_opt, "{} vs {t_opt}", e.time);
+        // The spin may sit a fraction of a rad/s off the bound: the time is flat to 1e-6 there.
+        assert!((e.z[1] - a_opt).abs() < 1e-3 && e.z[0] == 40.0 && e.z[2] < -299.0, "{:?}", e.z);
+    }
+}
+
+spin_test! {
+    fn fast_finds_the_known_optimum_on_the_net() {
+        let mut p = problem_b();
+        let (t_opt, v_opt, a_opt) = optimum_b(&p);
+        assert!(v_opt < p.bounds[0].max);
+        let out = fast::solve(&mut p, 1e-4);
+        let e = out.best.expect("a hit");
+        assert!(is_hit(&e, p.x, 1e-4));
+        assert!((e.time - t_opt).abs() < 1e-5 * t_opt, "{} vs {t_opt}", e.time);
+        assert!((e.z[0] - v_opt).abs() < 1e-3 && (e.z[1] - a_opt).abs() < 1e-4, "{:?} vs ({v_opt}, {a_opt})", e.z);
+    }
+}
+
+spin_test! {
+    /// The paper's methods hit and are never better than the optimum (a sanity bound on the
+    /// comparison), and `fast` is at least as good as both.
+    fn paper_methods_hit_and_are_bounded_by_the_optimum() {
+        for (mut p, t_opt) in [(problem_a(), optimum_a(&problem_a()).0), (problem_b(), optimum_b(&problem_b()).0)] {
+            let f = fast::solve(&mut p, 1e-4).best.unwrap().time;
+            for (name, out) in [("nested", nested::solve(&mut p, 1e-4)), ("penalty", penalty::solve(&mut p, 1e-4))] {
+                let e = out.best.unwrap_or_else(|| panic!("{name} found no hit"));
+                assert!(is_hit(&e, p.x, 1e-4), "{name}");
+                assert!(e.time >= t_opt * (1.0 - 1e-9), "{name} beat the optimum: {} < {t_opt}", e.time);
+                assert!(f <= e.time * (1.0 + 1e-9), "fast {f} slower than {name} {}", e.time);
+                eprintln!("{name}: {:.5} s vs optimum {t_opt:.5} s (+{:.2} %)", e.time, 100.0 * (e.time / t_opt - 1.0));
+            }
+        }
+    }
+}
+
+spin_test! {
+    /// Every solver stops when the flight budget runs out, and says so.
+    fn solvers_respect_the_flight_budget() {
+        for cap in [1, 5, 20] {
+            let mut p = Vacuum { cap, ..problem_b() };
+            let out = fast::solve(&mut p, 1e-4);
+            assert!(p.flights <= cap);
+            assert!(out.best.is_some() || out.termination == spinshot::aim::Termination::FlightBudget);
+            let mut p = Vacuum { cap, ..problem_b() };
+            let _ = nested::solve(&mut p, 1e-4);
+            assert!(p.flights <= cap);
+            let mut p = Vacuum { cap, ..problem_b() };
+            let _ = penalty::solve(&mut p, 1e-4);
+            assert!(p.flights <= cap);
+        }
+    }
+}
