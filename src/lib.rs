@@ -35,3 +35,6 @@ pub use glam::DVec3;
 pub mod aim;
 pub mod court;
 pub mod sim;
+
+#[cfg(all(feature = "bindings", target_arch = "wasm32"))]
+mod bindings;

@@ -1,12 +1,14 @@
 //! Flight: the state, the integrators, in-step events, and flying a launch to its first
 //! ground contact (the paper's implicit functions `x̄`, `ȳ_net`, `τ̄`).
 
+mod compare;
 mod events;
 mod integrator;
 mod landing;
 mod launch;
 mod state;
 
+pub use compare::{compare_integrators, Comparison, MethodPath};
 pub use events::{Axis, Segment};
 pub use integrator::Integrator;
 pub use landing::{Landing, NetPass};
@@ -51,7 +53,8 @@ impl FlightConfig {
     /// Validates the configuration and returns the ready-to-run [`Flight`].
     pub fn build(&self) -> Result<Flight> {
         let forces = self.physics.forces()?;
-        between("step", self.step, f64::MIN_POSITIVE, 0.1)?;
+        positive("step", self.step)?;
+        between("step", self.step, 0.0, 0.1)?;
         positive("max_time", self.max_time)?;
         between("max_time", self.max_time, 0.0, 600.0)?;
         if self.max_steps == 0 {

@@ -1,0 +1,569 @@
+//! Plain-data mirrors of the core's types for serde-wasm-bindgen, and their conversions.
+
+use crate::aim::{AimRequest, AimResult, Bounds, Method, Range, Reason, Status, Termination};
+use crate::court::{Area, Net, Region, ServiceBox, Side, Surface};
+use crate::error::{Error, Result};
+use crate::flight::{BallState, Comparison, FlightConfig, Integrator, Launch};
+use crate::model::{AeroModel, Ball, Physics};
+use crate::sim::{Call, Event, EventKind, OutReason, SimConfig};
+use alloc::string::{String, ToString};
+use alloc::vec::Vec;
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+use wasm_bindgen::prelude::*;
+
+pub fn js_error(e: Error) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+pub fn from_js<T: serde::de::DeserializeOwned>(
+    v: JsValue,
+    what: &str,
+) -> core::result::Result<T, JsError> {
+    serde_wasm_bindgen::from_value(v)
+        .map_err(|e| JsError::new(&alloc::format!("invalid {what}: {e}")))
+}
+
+pub fn to_js<T: Serialize>(v: &T) -> core::result::Result<JsValue, JsError> {
+    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
+fn v3(a: [f64; 3]) -> DVec3 {
+    DVec3::new(a[0], a[1], a[2])
+}
+
+fn a3(v: DVec3) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
+
+/// `{ radius?, mass?, inertiaFactor? }` (m, kg, fraction of m·r²).
+#[derive(Deserialize, Default)]
+#[serde(rename_all = "camelCase")]
+pub struct BallJs {
+    radius: Option<f64>,
+    mass: Option<f64>,
+    inertia_factor: Option<f64>,
+}
+
+/// `"hard" | "clay" | "grass" | { restitution, friction, tangentialRestitution? }`.
+#[derive(Deserialize)]
+#[serde(untagged)]
+pub enum SurfaceJs {
+    Preset(String),
+    #[serde(rename_all = "camelCase")]
+    Custom {
+        restitution: f64,
+        friction: f64,
+        tangential_restitution: Option<f64>,
+    },
+}
+
+impl SurfaceJs {
+    pub fn into_core(self) -> Result<Surface> {
+        let s = match self {
+            SurfaceJs::Preset(name) => Surface::preset(&name).ok_or(Error::UnknownName {
+                field: "surface",
+                choices: "hard, clay, grass",
+            })?,
+            SurfaceJs::Custom {
+                restitution,
+                friction,
+                tangential_restitution,
+            } => Surface {
+                restitution,
+                friction,
+                tangential_restitution: tangential_restitution.unwrap_or(0.0),
+            },
+        };
+        s.validate()?;
+        Ok(s)
+    }
+}
+
+/// Simulation and aim configuration; every field optional (ITF defaults).
+#[derive(Deserialize, Default)]
+#[serde(rename_all = "camelCase")]
+pub struct ConfigJs {
+    ball: Option<BallJs>,
+    air_density: Option<f64>,
+    gravity: Option<f64>,
+    /// `"cross"` (default) or `"stepanek"`.
+    aero: Option<String>,
+    /// `"euler" | "midpoint" | "heun" | "rk4"`.
+    integrator: Option<String>,
+    /// Internal step, s.
+    step: Option<f64>,
+    max_time: Option<f64>,
+    surface: Option<SurfaceJs>,
+    /// `"singles"` (default), `"doubles"`.
+    net: Option<String>,
+    max_bounces: Option<u32>,
+    rest_speed: Option<f64>,
+    max_frame: Option<f64>,
+}
+
+impl ConfigJs {
+    pub fn into_core(self) -> Result<SimConfig> {
+        let mut c = SimConfig::default();
+        let mut physics = Physics::default();
+        if let Some(b) = self.ball {
+            let d = Ball::default();
+            physics.ball = Ball {
+                radius: b.radius.unwrap_or(d.radius),
+                mass: b.mass.unwrap_or(d.mass),
+                inertia_factor: b.inertia_factor.unwrap_or(d.inertia_factor),
+            };
+        }
+        if let Some(x) = self.air_density {
+            physics.air_density = x;
+        }
+        if let Some(x) = self.gravity {
+            physics.gravity = x;
+        }
+        if let Some(a) = self.aero {
+            physics.aero = match a.as_str() {
+                "cross" => AeroModel::Cross,
+                "stepanek" => AeroModel::Stepanek,
+                _ => {
+                    return Err(Error::UnknownName {
+                        field: "aero",
+                        choices: "cross, stepanek",
+                    })
+                }
+            };
+        }
+        let mut flight = FlightConfig {
+            physics,
+            ..FlightConfig::default()
+        };
+        if let Some(i) = self.integrator {
+            flight.integrator = Integrator::from_name(&i).ok_or(Error::UnknownName {
+                field: "integrator",
+                choices: "euler, midpoint, heun, rk4",
+            })?;
+        }
+        if let Some(x) = self.step {
+            flight.step = x;
+        }
+        if let Some(x) = self.max_time {
+            flight.max_time = x;
+        }
+        c.flight = flight;
+        if let Some(s) = self.surface {
+            c.surface = s.into_core()?;
+        }
+        if let Some(n) = self.net {
+            c.net = match n.as_str() {
+                "singles" => Net::singles(),
+                "doubles" => Net::doubles(),
+                _ => {
+                    return Err(Error::UnknownName {
+                        field: "net",
+                        choices: "singles, doubles",
+                    })
+                }
+            };
+        }
+        if let Some(x) = self.max_bounces {
+            c.max_bounces = x;
+        }
+        if let Some(x) = self.rest_speed {
+            c.rest_speed = x;
+        }
+        if let Some(x) = self.max_frame {
+            c.max_frame = x;
+        }
+        // Validates everything once.
+        crate::sim::Simulation::new(c)?;
+        Ok(c)
+    }
+}
+
+/// A ball's state: `{ position, velocity, spin }`, each `[x, y, z]` (m, m/s, rad/s).
+#[derive(Deserialize, Serialize)]
+pub struct StateJs {
+    pub position: [f64; 3],
+    pub velocity: [f64; 3],
+    pub spin: [f64; 3],
+}
+
+impl From<&BallState> for StateJs {
+    fn from(s: &BallState) -> Self {
+        StateJs {
+            position: a3(s.pos),
+            velocity: a3(s.vel),
+            spin: a3(s.spin),
+        }
+    }
+}
+
+impl StateJs {
+    pub fn into_core(self) -> BallState {
+        BallState {
+            pos: v3(self.position),
+            vel: v3(self.velocity),
+            spin: v3(self.spin),
+        }
+    }
+}
+
+/// A launch: `{ origin: [x,y,z], speed, elevation, azimuth?, spin?, sidespin? }`.
+#[derive(Deserialize, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct LaunchJs {
+    origin: [f64; 3],
+    speed: f64,
+    elevation: f64,
+    #[serde(default)]
+    azimuth: f64,
+    #[serde(default)]
+    spin: f64,
+    #[serde(default)]
+    sidespin: f64,
+}
+
+impl LaunchJs {
+    fn core(&self) -> Launch {
+        Launch {
+            origin: v3(self.origin),
+            speed: self.speed,
+            elevation: self.elevation,
+            azimuth: self.azimuth,
+            spin: self.spin,
+            sidespin: self.sidespin,
+        }
+    }
+
+    pub fn state(&self, radius: f64) -> core::result::Result<BallState, JsError> {
+        self.core().state(radius).map_err(js_error)
+    }
+}
+
+impl From<&Launch> for LaunchJs {
+    fn from(l: &Launch) -> Self {
+        LaunchJs {
+            origin: a3(l.origin),
+            speed: l.speed,
+            elevation: l.elevation,
+            azimuth: l.azimuth,
+            spin: l.spin,
+            sidespin: l.sidespin,
+        }
+    }
+}
+
+/// Region names: `"near"|"far"` halves (singles), `"near-doubles"`, `"far-doubles"`,
+/// `"far-deuce"`, `"far-ad"`, `"near-deuce"`, `"near-ad"`, `"singles"`, `"doubles"`.
+pub fn region(name: &str) -> Result<Region> {
+    use ServiceBox::*;
+    use Side::*;
+    Ok(match name {
+        "near" => Region::SinglesHalf(Near),
+        "far" => Region::SinglesHalf(Far),
+        "near-doubles" => Region::DoublesHalf(Near),
+        "far-doubles" => Region::DoublesHalf(Far),
+        "near-deuce" => Region::Service(Near, Deuce),
+        "near-ad" => Region::Service(Near, Ad),
+        "far-deuce" => Region::Service(Far, Deuce),
+        "far-ad" => Region::Service(Far, Ad),
+        "singles" => Region::SinglesCourt,
+        "doubles" => Region::DoublesCourt,
+        _ => {
+            return Err(Error::UnknownName {
+                field: "region",
+                choices: "near, far, near-doubles, far-doubles, near-deuce, near-ad, far-deuce, far-ad, singles, doubles",
+            })
+        }
+    })
+}
+
+fn region_name(r: Region) -> &'static str {
+    use ServiceBox::*;
+    use Side::*;
+    match r {
+        Region::SinglesHalf(Near) => "near",
+        Region::SinglesHalf(Far) => "far",
+        Region::DoublesHalf(Near) => "near-doubles",
+        Region::DoublesHalf(Far) => "far-doubles",
+        Region::Service(Near, Deuce) => "near-deuce",
+        Region::Service(Near, Ad) => "near-ad",
+        Region::Service(Far, Deuce) => "far-deuce",
+        Region::Service(Far, Ad) => "far-ad",
+        Region::SinglesCourt => "singles",
+        Region::DoublesCourt => "doubles",
+    }
+}
+
+fn area_name(a: Area) -> String {
+    let side = |s: Side| if s == Side::Near { "near" } else { "far" };
+    match a {
+        Area::Service(s, ServiceBox::Deuce) => alloc::format!("{}-deuce", side(s)),
+        Area::Service(s, ServiceBox::Ad) => alloc::format!("{}-ad", side(s)),
+        Area::Backcourt(s) => alloc::format!("{}-backcourt", side(s)),
+        Area::Alley(s) => alloc::format!("{}-alley", side(s)),
+        Area::Outside(s) => alloc::format!("{}-outside", side(s)),
+    }
+}
+
+/// One event as a plain object: `{ type, ball, time, point, … }`.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct EventJs {
+    r#type: &'static str,
+    ball: u32,
+    time: f64,
+    point: [f64; 3],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    clearance: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    bounce: Option<u32>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    call: Option<&'static str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    region: Option<&'static str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    area: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    first: Option<bool>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    velocity_in: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    velocity_out: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reason: Option<&'static str>,
+}
+
+impl From<&Event> for EventJs {
+    fn from(e: &Event) -> Self {
+        let mut out = EventJs {
+            r#type: "",
+            ball: e.ball.0,
+            time: e.time,
+            point: a3(e.point),
+            clearance: None,
+            bounce: None,
+            call: None,
+            region: None,
+            area: None,
+            first: None,
+            velocity_in: None,
+            velocity_out: None,
+            reason: None,
+        };
+        match e.kind {
+            EventKind::NetCrossing { clearance } => {
+                out.r#type = "netCrossing";
+                out.clearance = Some(clearance);
+            }
+            EventKind::NetHit => out.r#type = "netHit",
+            EventKind::NetCord => out.r#type = "netCord",
+            EventKind::Bounce {
+                index,
+                call:
+                    Call {
+                        region,
+                        is_in,
+                        area,
+                        first,
+                    },
+                vel_in,
+                vel_out,
+            } => {
+                out.r#type = "bounce";
+                out.bounce = Some(index);
+                out.call = Some(if is_in { "in" } else { "out" });
+                out.region = Some(region_name(region));
+                out.area = Some(area_name(area));
+                out.first = Some(first);
+                out.velocity_in = Some(a3(vel_in));
+                out.velocity_out = Some(a3(vel_out));
+            }
+            EventKind::OutOfPlay { reason } => {
+                out.r#type = "outOfPlay";
+                out.reason = Some(match reason {
+                    OutReason::AtRest => "atRest",
+                    OutReason::MaxBounces => "maxBounces",
+                    OutReason::LeftPlayArea => "leftPlayArea",
+                    OutReason::TimeLimit => "timeLimit",
+                });
+            }
+        }
+        out
+    }
+}
+
+/// `[min, max]`.
+type Pair = [f64; 2];
+
+/// `{ speed: [min,max] m/s, elevation: [min,max] rad, spin: [min,max] rad/s }`.
+#[derive(Deserialize)]
+
+pub struct BoundsJs {
+    speed: Pair,
+    elevation: Pair,
+    spin: Pair,
+}
+
+/// The aim request.
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct AimRequestJs {
+    contact: [f64; 3],
+    target: [f64; 2],
+    bounds: BoundsJs,
+    method: Option<String>,
+    margin: Option<f64>,
+    tolerance: Option<f64>,
+    max_flights: Option<u32>,
+    config: Option<ConfigJs>,
+}
+
+impl AimRequestJs {
+    pub fn into_core(self) -> core::result::Result<(SimConfig, AimRequest), JsError> {
+        let config = self
+            .config
+            .unwrap_or_default()
+            .into_core()
+            .map_err(js_error)?;
+        let method = match self.method.as_deref() {
+            None => Method::Fast,
+            Some(m) => Method::from_name(m).ok_or_else(|| {
+                js_error(Error::UnknownName {
+                    field: "method",
+                    choices: "fast, nested, penalty",
+                })
+            })?,
+        };
+        let r = |p: Pair| Range::new(p[0], p[1]);
+        Ok((
+            config,
+            AimRequest {
+                contact: v3(self.contact),
+                target: (self.target[0], self.target[1]),
+                bounds: Bounds {
+                    speed: r(self.bounds.speed),
+                    elevation: r(self.bounds.elevation),
+                    spin: r(self.bounds.spin),
+                },
+                method,
+                margin: self.margin,
+                tolerance: self.tolerance.unwrap_or(1e-4),
+                max_flights: self.max_flights,
+            },
+        ))
+    }
+}
+
+#[derive(Serialize)]
+pub struct ShotJs {
+    speed: f64,
+    elevation: f64,
+    azimuth: f64,
+    spin: f64,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct DiagnosticsJs {
+    method: &'static str,
+    flights: u32,
+    iterations: u32,
+    termination: &'static str,
+}
+
+/// The aim result.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct AimResultJs {
+    status: &'static str,
+    reason: Option<&'static str>,
+    shot: ShotJs,
+    launch: LaunchJs,
+    flight_time: f64,
+    landing: [f64; 3],
+    miss: f64,
+    net_clearance: Option<f64>,
+    diagnostics: DiagnosticsJs,
+}
+
+impl From<&AimResult> for AimResultJs {
+    fn from(r: &AimResult) -> Self {
+        let (status, reason) = match r.status {
+            Status::Hit => ("hit", None),
+            Status::Unreachable(reason) => (
+                "unreachable",
+                Some(match reason {
+                    Reason::TooShort => "tooShort",
+                    Reason::TooLong => "tooLong",
+                    Reason::Net => "net",
+                    Reason::NotFound => "notFound",
+                }),
+            ),
+        };
+        AimResultJs {
+            status,
+            reason,
+            shot: ShotJs {
+                speed: r.shot.speed,
+                elevation: r.shot.elevation,
+                azimuth: r.shot.azimuth,
+                spin: r.shot.spin,
+            },
+            launch: LaunchJs::from(&r.launch),
+            flight_time: r.flight_time,
+            landing: a3(r.landing),
+            miss: r.miss,
+            net_clearance: r.net_clearance,
+            diagnostics: DiagnosticsJs {
+                method: r.diagnostics.method.name(),
+                flights: r.diagnostics.flights,
+                iterations: r.diagnostics.iterations,
+                termination: match r.diagnostics.termination {
+                    Termination::Converged => "converged",
+                    Termination::Infeasible => "infeasible",
+                    Termination::FlightBudget => "flightBudget",
+                    Termination::IterationLimit => "iterationLimit",
+                },
+            },
+        }
+    }
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct MethodJs {
+    integrator: &'static str,
+    points: Vec<f64>,
+    max_deviation: f64,
+}
+
+/// `{ step, reference: [x,y,z,…], methods: [{ integrator, points, maxDeviation }] }`.
+#[derive(Serialize)]
+pub struct CompareJs {
+    step: f64,
+    reference: Vec<f64>,
+    methods: Vec<MethodJs>,
+}
+
+fn flat(points: &[DVec3]) -> Vec<f64> {
+    points.iter().flat_map(|p| [p.x, p.y, p.z]).collect()
+}
+
+impl From<&Comparison> for CompareJs {
+    fn from(c: &Comparison) -> Self {
+        CompareJs {
+            step: c.step,
+            reference: flat(&c.reference),
+            methods: c
+                .methods
+                .iter()
+                .map(|m| MethodJs {
+                    integrator: m.integrator.name(),
+                    points: flat(&m.points),
+                    max_deviation: m.max_deviation,
+                })
+                .collect(),
+        }
+    }
+}
