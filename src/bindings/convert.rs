@@ -46,35 +46,36 @@ pub struct BallJs {
     inertia_factor: Option<f64>,
 }
 
-/// `"hard" | "clay" | "grass" | { restitution, friction, tangentialRestitution? }`.
+/// A surface: `{ preset: "hard" | "clay" | "grass" }` or
+/// `{ restitution, friction, tangentialRestitution? }`. (The JS entry point turns a bare
+/// preset name into the first form.)
 #[derive(Deserialize)]
-#[serde(untagged)]
-pub enum SurfaceJs {
-    Preset(String),
-    #[serde(rename_all = "camelCase")]
-    Custom {
-        restitution: f64,
-        friction: f64,
-        tangential_restitution: Option<f64>,
-    },
+#[serde(rename_all = "camelCase")]
+pub struct SurfaceJs {
+    preset: Option<String>,
+    restitution: Option<f64>,
+    friction: Option<f64>,
+    tangential_restitution: Option<f64>,
 }
 
 impl SurfaceJs {
     pub fn into_core(self) -> Result<Surface> {
-        let s = match self {
-            SurfaceJs::Preset(name) => Surface::preset(&name).ok_or(Error::UnknownName {
+        let s = match (self.preset, self.restitution, self.friction) {
+            (Some(name), None, None) => Surface::preset(&name).ok_or(Error::UnknownName {
                 field: "surface",
                 choices: "hard, clay, grass",
             })?,
-            SurfaceJs::Custom {
+            (None, Some(restitution), Some(friction)) => Surface {
                 restitution,
                 friction,
-                tangential_restitution,
-            } => Surface {
-                restitution,
-                friction,
-                tangential_restitution: tangential_restitution.unwrap_or(0.0),
+                tangential_restitution: self.tangential_restitution.unwrap_or(0.0),
             },
+            _ => {
+                return Err(Error::UnknownName {
+                    field: "surface",
+                    choices: "hard, clay, grass, or { restitution, friction, tangentialRestitution }",
+                })
+            }
         };
         s.validate()?;
         Ok(s)

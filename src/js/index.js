@@ -14,6 +14,10 @@ import initWasm, {
 let exports_ = null;
 let compiled = null;
 
+// A bare surface preset name travels as { preset } (the wasm side takes one object shape).
+const surface = (s) => (typeof s === "string" ? { preset: s } : s);
+const config = (c) => (c && typeof c.surface === "string" ? { ...c, surface: surface(c.surface) } : c);
+
 const wasmUrl = () => new URL("../../pkg/spinshot_bg.wasm", import.meta.url);
 const isNode = () => typeof process !== "undefined" && !!process.versions?.node && typeof window === "undefined";
 
@@ -82,10 +86,10 @@ export class Simulation {
   #view = null;
   #viewKey = "";
 
-  /** @param {import("./index.js").SimulationConfig} [config] */
-  constructor(config) {
+  /** @param {import("./index.js").SimulationConfig} [cfg] */
+  constructor(cfg) {
     ready();
-    this.#sim = new WasmSimulation(config ?? null);
+    this.#sim = new WasmSimulation(config(cfg) ?? null);
   }
 
   /** Launches a ball from `{ position, velocity, spin }`; returns its id. */
@@ -177,8 +181,8 @@ export class Simulation {
   }
 
   /** Court surface: "hard" | "clay" | "grass" | { restitution, friction, tangentialRestitution }. */
-  setSurface(surface) {
-    this.#sim.setSurface(surface);
+  setSurface(s) {
+    this.#sim.setSurface(surface(s));
   }
 
   /** Frees the wasm memory held by this simulation. */
@@ -191,13 +195,13 @@ export class Simulation {
 /** Aims one shot; see the README for the request and the result. Throws on invalid input. */
 export function aim(request) {
   ready();
-  return wasmAim(request);
+  return wasmAim(request && request.config ? { ...request, config: config(request.config) } : request);
 }
 
 /** The paper's integrator comparison for one launch at `step` s (default 1/30). */
-export function compareIntegrators(launch, step = 1 / 30, config) {
+export function compareIntegrators(launch, step = 1 / 30, cfg) {
   ready();
-  return wasmCompare(launch, step, config ?? null);
+  return wasmCompare(launch, step, config(cfg) ?? null);
 }
 
 /** Package version. */
