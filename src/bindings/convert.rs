@@ -73,7 +73,8 @@ impl SurfaceJs {
             _ => {
                 return Err(Error::UnknownName {
                     field: "surface",
-                    choices: "hard, clay, grass, or { restitution, friction, tangentialRestitution }",
+                    choices:
+                        "hard, clay, grass, or { restitution, friction, tangentialRestitution }",
                 })
             }
         };

@@ -29,8 +29,11 @@ export class AimWorker {
 
   /** @param {{ module?: WebAssembly.Module, url?: URL | string }} [options] */
   constructor(options = {}) {
-    const url = options.url ?? new URL("./aim-worker.js", import.meta.url);
-    this.#worker = new Worker(url, { type: "module" });
+    // The literal `new Worker(new URL(…, import.meta.url))` form lets bundlers (Vite,
+    // webpack, Parcel) find and emit the worker script.
+    this.#worker = options.url
+      ? new Worker(options.url, { type: "module" })
+      : new Worker(new URL("./aim-worker.js", import.meta.url), { type: "module" });
     this.#ready = new Promise((resolve, reject) => {
       this.#worker.onmessage = (e) => this.#onMessage(e.data, resolve, reject);
       this.#worker.onerror = (e) => {

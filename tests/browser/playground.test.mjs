@@ -1,0 +1,132 @@
+// Browser tests of the playground (www/dist, built by `npm run build:www`) in headless
+// Debian Chromium. They read the page's state through its test hook, window.__spinshot.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { fileURLToPath } from "node:url";
+import { mkdirSync } from "node:fs";
+import { serve } from "./serve.mjs";
+import { launch } from "./chromium.mjs";
+
+const dist = fileURLToPath(new URL("../../www/dist/", import.meta.url));
+const artifacts = fileURLToPath(new URL("../artifacts/", import.meta.url));
+let server, url, browser, page;
+const consoleErrors = [];
+const failedRequests = [];
+
+before(async () => {
+  ({ server, url } = await serve(dist));
+  browser = await launch();
+  page = await browser.newPage();
+  page.on("console", (m) => m.type() === "error" && consoleErrors.push(m.text()));
+  page.on("pageerror", (e) => consoleErrors.push(String(e)));
+  page.on("requestfailed", (r) => failedRequests.push(r.url()));
+  page.on("response", (r) => r.status() >= 400 && failedRequests.push(`${r.status()} ${r.url()}`));
+  await page.goto(url);
+  await page.waitForFunction(() => window.__spinshot?.ready === true, null, { timeout: 30000 });
+});
+
+after(async () => {
+  await browser?.close();
+  server?.close();
+});
+
+async function clickCourt(x, z) {
+  const p = await page.evaluate(([x, z]) => window.__spinshot.courtToClient(x, z), [x, z]);
+  await page.mouse.click(p.x, p.y);
+  return p;
+}
+
+async function waitLanding(previousResults) {
+  await page.waitForFunction((n) => window.__spinshot.results > n && window.__spinshot.lastLanding !== null, previousResults, { timeout: 30000 });
+  return page.evaluate(() => ({ ...window.__spinshot, frames: undefined }));
+}
+
+test("loads with no console errors or failed requests; screenshot saved", async () => {
+  mkdirSync(artifacts, { recursive: true });
+  await page.screenshot({ path: `${artifacts}playground-initial.png` });
+  assert.deepEqual(consoleErrors, []);
+  assert.deepEqual(failedRequests, []);
+});
+
+test("a click aims and plays a shot that lands within 2 cm of the click, with its call shown", async () => {
+  const n = await page.evaluate(() => window.__spinshot.results);
+  await clickCourt(1.5, 8);
+  const s = await waitLanding(n);
+  const [tx, tz] = s.lastTarget;
+  assert.ok(Math.abs(tx - 1.5) < 0.05 && Math.abs(tz - 8) < 0.05, `target ${s.lastTarget}`);
+  const miss = Math.hypot(s.lastLanding[0] - tx, s.lastLanding[2] - tz);
+  assert.ok(miss < 0.02, `landed ${miss} m from the target`);
+  assert.equal(s.lastCall, "in");
+  const text = await page.textContent("#call");
+  assert.match(text, /^IN/);
+  await page.screenshot({ path: `${artifacts}playground-shot.png` });
+  assert.deepEqual(consoleErrors, []);
+});
+
+test("the main thread keeps drawing while the slow method aims", async () => {
+  await page.selectOption("#method", "nested");
+  const start = await page.evaluate(() => performance.now());
+  const n = await page.evaluate(() => window.__spinshot.results);
+  // Drag across the court: a stream of aims, each superseding the last.
+  const a = await page.evaluate(() => window.__spinshot.courtToClient(-2, 5));
+  const b = await page.evaluate(() => window.__spinshot.courtToClient(2, 9));
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++) {
+    await page.mouse.move(a.x + ((b.x - a.x) * i) / 20, a.y + ((b.y - a.y) * i) / 20);
+    await page.waitForTimeout(15);
+  }
+  await page.mouse.up();
+  await waitLanding(n);
+  const end = await page.evaluate(() => performance.now());
+  const frames = await page.evaluate(([t0, t1]) => window.__spinshot.frames.filter((t) => t >= t0 && t <= t1), [start, end]);
+  assert.ok(frames.length > 10, `${frames.length} frames`);
+  let gap = 0;
+  for (let i = 1; i < frames.length; i++) gap = Math.max(gap, frames[i] - frames[i - 1]);
+  assert.ok(gap <= 50, `longest frame gap ${gap.toFixed(1)} ms while aiming`);
+  await page.selectOption("#method", "fast");
+});
+
+test("each method and the integrator overlay draw a trajectory", async () => {
+  for (const method of ["fast", "nested", "penalty"]) {
+    await page.selectOption("#method", method);
+    const n = await page.evaluate(() => window.__spinshot.results);
+    await clickCourt(-1, 9);
+    const s = await waitLanding(n);
+    assert.equal(s.lastResult.diagnostics.method, method);
+    await page.waitForTimeout(50);
+    const covered = await page.evaluate(() => window.__spinshot.pathPixels());
+    assert.ok(covered > 0.8, `${method}: ${covered} of the path's pixels drawn`);
+  }
+  await page.evaluate(() => window.__spinshot.setOverlay(true));
+  await page.waitForTimeout(100);
+  const s = await page.evaluate(() => ({ overlay: window.__spinshot.overlay, paths: window.__spinshot.drawnPaths }));
+  assert.equal(s.overlay.length, 4);
+  const dev = Object.fromEntries(s.overlay.map((m) => [m.integrator, m.maxDeviation]));
+  assert.ok(dev.euler > dev.heun && dev.heun > dev.rk4, JSON.stringify(dev));
+  assert.ok(s.paths >= 9, `${s.paths} polylines drawn`);
+  await page.screenshot({ path: `${artifacts}playground-overlay.png` });
+  await page.evaluate(() => window.__spinshot.setOverlay(false));
+  await page.selectOption("#method", "fast");
+});
+
+test("aim in the worker equals aim on the main thread, bit for bit; a superseded request is cancelled", async () => {
+  const r = await page.evaluate(() => window.__spinshot.workerVsMain([2.2, 7.3]));
+  assert.equal(r.worker, r.main);
+  const s = await page.evaluate(() => window.__spinshot.supersede([-1.5, 6.5]));
+  assert.deepEqual(s, { first: "AbortError", second: "hit" });
+  assert.deepEqual(consoleErrors, []);
+});
+
+test("readable on a phone-sized viewport", async () => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.waitForTimeout(100);
+  const widths = await page.evaluate(() => ({
+    doc: document.documentElement.scrollWidth,
+    top: document.getElementById("top").clientWidth,
+  }));
+  assert.ok(widths.doc <= 392, `page scrolls sideways: ${widths.doc}px`);
+  assert.ok(widths.top > 300, `court canvas only ${widths.top}px wide`);
+  await page.screenshot({ path: `${artifacts}playground-phone.png`, fullPage: true });
+  await page.setViewportSize({ width: 1280, height: 860 });
+});
