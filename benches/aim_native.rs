@@ -70,10 +70,29 @@ pub fn requests() -> Vec<AimRequest> {
         .collect()
 }
 
+/// Writes the request set for the wasm benchmark (bench/bench.mjs) in the JS request shape.
+fn write_requests(reqs: &[AimRequest]) {
+    let items: Vec<String> = reqs
+        .iter()
+        .map(|r| {
+            let b = r.bounds;
+            format!(
+                "{{\"contact\":[{},{},{}],\"target\":[{},{}],\"bounds\":{{\"speed\":[{},{}],\"elevation\":[{},{}],\"spin\":[{},{}]}}}}",
+                r.contact.x, r.contact.y, r.contact.z, r.target.0, r.target.1,
+                b.speed.min, b.speed.max, b.elevation.min, b.elevation.max, b.spin.min, b.spin.max
+            )
+        })
+        .collect();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/bench/requests.json");
+    std::fs::write(path, format!("[\n{}\n]\n", items.join(",\n"))).expect("write bench/requests.json");
+}
+
 fn main() {
     let flight = FlightConfig::default();
     let net = Net::singles();
     let reqs = requests();
+    write_requests(&reqs);
+    let mut report: Vec<String> = Vec::new();
     let mut medians = Vec::new();
     for method in [Method::Fast, Method::Nested, Method::Penalty] {
         let mut times = Vec::new();
