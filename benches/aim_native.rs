@@ -84,7 +84,8 @@ fn write_requests(reqs: &[AimRequest]) {
         })
         .collect();
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/bench/requests.json");
-    std::fs::write(path, format!("[\n{}\n]\n", items.join(",\n"))).expect("write bench/requests.json");
+    std::fs::write(path, format!("[\n{}\n]\n", items.join(",\n")))
+        .expect("write bench/requests.json");
 }
 
 fn main() {
