@@ -9,9 +9,10 @@ const here = (p) => new URL(p, import.meta.url);
 const requests = JSON.parse(readFileSync(here("./requests.json"), "utf8"));
 
 const now = () => performance.now();
+// Nearest-rank quantile (the same definition as the native benchmark).
 const quantile = (xs, q) => {
   const s = [...xs].sort((a, b) => a - b);
-  return s[Math.min(s.length - 1, Math.floor(q * s.length))];
+  return s[Math.max(0, Math.ceil(q * s.length) - 1)];
 };
 const median = (xs) => quantile(xs, 0.5);
 

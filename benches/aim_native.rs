@@ -117,17 +117,24 @@ fn main() {
         }
         times.sort_by(f64::total_cmp);
         let med = times[times.len() / 2];
-        let p99 = times[(times.len() * 99) / 100 - 1];
+        // Nearest-rank 99th percentile.
+        let p99 = times[(times.len() * 99).div_ceil(100) - 1];
         medians.push(med);
-        println!(
-            "{{\"target\":\"native\",\"method\":\"{}\",\"aim_median_ms\":{med:.4},\"aim_p99_ms\":{p99:.4},\"flights_per_aim\":{:.1},\"hits\":{hits},\"requests\":{}}}",
+        let line = format!(
+            "{{\"method\":\"{}\",\"aim_median_ms\":{med:.4},\"aim_p99_ms\":{p99:.4},\"flights_per_aim\":{:.1},\"hits\":{hits},\"requests\":{}}}",
             method.name(),
             flights as f64 / reqs.len() as f64,
             reqs.len()
         );
+        println!("native {line}");
+        report.push(line);
     }
-    println!(
-        "{{\"target\":\"native\",\"nested_over_fast_median\":{:.1}}}",
-        medians[1] / medians[0]
+    let ratio = medians[1] / medians[0];
+    println!("native nested/fast median ratio: {ratio:.1}");
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/bench/results-native.json");
+    let json = format!(
+        "{{\"aim\":[{}],\"nested_over_fast_median_ratio\":{ratio:.2}}}\n",
+        report.join(",")
     );
+    std::fs::write(path, json).expect("write bench/results-native.json");
 }
