@@ -6,10 +6,27 @@
 //! keeps native and wasm trajectories bit-identical. (`+ − × ÷ sqrt` are exactly rounded under
 //! IEEE 754 on both, so they need no shim; no fused multiply-add is ever used.)
 
-/// Square root (exactly rounded, IEEE 754).
+/// Square root (exactly rounded, IEEE 754, so the same bits everywhere).
+///
+/// On wasm32 this is the `f64.sqrt` instruction: `libm`'s portable version is a software
+/// square root there (its intrinsic needs a nightly feature), several times slower.
 #[inline]
 pub fn sqrt(x: f64) -> f64 {
-    libm::sqrt(x)
+    #[cfg(target_arch = "wasm32")]
+    {
+        core::arch::wasm32::f64_sqrt(x)
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        libm::sqrt(x)
+    }
+}
+
+/// Length of a vector, `√(x² + y² + z²)` through [`sqrt`] (glam's `length` would call
+/// `libm::sqrt`, slow on wasm32).
+#[inline]
+pub fn length(v: glam::DVec3) -> f64 {
+    sqrt(v.length_squared())
 }
 
 /// `x` raised to the power `y`.
@@ -48,10 +65,10 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     libm::atan2(y, x)
 }
 
-/// Absolute value.
+/// Absolute value (clears the sign bit).
 #[inline]
 pub fn abs(x: f64) -> f64 {
-    libm::fabs(x)
+    f64::from_bits(x.to_bits() & !(1u64 << 63))
 }
 
 /// Cube root.
@@ -64,4 +81,22 @@ pub fn cbrt(x: f64) -> f64 {
 #[inline]
 pub fn acos(x: f64) -> f64 {
     libm::acos(x)
+}
+
+/// `q^(−2/5)` for `q ≥ 1` (the power in the spin-dependent drag, eq. 4), from IEEE
+/// arithmetic only: the fifth root of `q` by Newton's method from a bit-level first guess,
+/// then `1/t²`. Within 6 ulp of `pow(q, −0.4)` (tested) and, being exact operations only, the
+/// same bits on every target; about three times faster than `pow` on wasm32.
+#[inline]
+pub fn pow_neg_two_fifths(q: f64) -> f64 {
+    // Fifth root guess: divide the biased exponent (with the mantissa bits) by five.
+    const BIAS: u64 = 1023 << 52;
+    let bits = q.to_bits();
+    let mut t = f64::from_bits(BIAS + (bits - BIAS) / 5);
+    // Newton for t⁵ = q; the guess is within 13 %, so five steps reach full precision.
+    for _ in 0..5 {
+        let t2 = t * t;
+        t = 0.8 * t + 0.2 * q / (t2 * t2);
+    }
+    1.0 / (t * t)
 }

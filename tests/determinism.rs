@@ -120,4 +120,4 @@ spin_test! {
 }
 
 /// Regenerate only when the physics changes on purpose (the failing test prints the new value).
-const GOLDEN: u64 = 0x160ce94fb9203c99;
+const GOLDEN: u64 = 0xfe74da5b3266d38c;

@@ -339,7 +339,7 @@ pub fn aim(flight: &FlightConfig, net: &Net, req: &AimRequest) -> Result<AimResu
         launch,
         flight_time: eval.time,
         landing: eval.landing,
-        miss: (eval.landing - target).length(),
+        miss: crate::math::length(eval.landing - target),
         net_clearance: eval
             .clearance
             .map(|c| c + problem.net_required() - problem.net_top()),

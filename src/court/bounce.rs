@@ -25,7 +25,7 @@ pub fn bounce(surface: &Surface, ball: &Ball, s: &BallState) -> BallState {
     let slip = vt - s.spin.cross(DVec3::Y) * r;
     let j_grip = slip * ((1.0 + surface.tangential_restitution) * a / (1.0 + a));
     let j_max = surface.friction * (1.0 + surface.restitution) * crate::math::abs(vy);
-    let grip_len = j_grip.length();
+    let grip_len = crate::math::length(j_grip);
     let j = if grip_len <= j_max || grip_len == 0.0 {
         j_grip
     } else {

@@ -87,7 +87,7 @@ impl Fit {
         let s = surface_speed / v;
         // s^2.5 = s²·√s: exact operations, no second pow.
         let s25 = s * s * math::sqrt(s);
-        // q^-0.4 as exp(−0.4·ln q): twice as fast as a general pow, and q ≥ d2 > 0.
-        self.d0 + s * math::exp(-0.4 * math::ln(self.d1 * s25 + self.d2))
+        // q ≥ d2 > 1, so the specialised power applies.
+        self.d0 + s * math::pow_neg_two_fifths(self.d1 * s25 + self.d2)
     }
 }

@@ -2,6 +2,7 @@
 //! eqs. (1)–(5), in 3-D.
 
 use super::{coefficients::Fit, Physics};
+use crate::math;
 use glam::DVec3;
 
 /// Precomputed constants of the flight equations; built by [`Physics::forces`].
@@ -52,15 +53,15 @@ impl Forces {
 
     /// Drag acceleration (m/s²) at velocity `vel` (m/s) with spin `spin` (rad/s).
     pub fn drag(&self, vel: DVec3, spin: DVec3) -> DVec3 {
-        let speed = vel.length();
-        let cd = self.fit.drag(speed, spin.length() * self.radius);
+        let speed = math::length(vel);
+        let cd = self.fit.drag(speed, math::length(spin) * self.radius);
         vel * (-self.k * cd * speed)
     }
 
     /// Magnus acceleration (m/s²) at velocity `vel` (m/s) with spin `spin` (rad/s).
     pub fn magnus(&self, vel: DVec3, spin: DVec3) -> DVec3 {
-        let speed = vel.length();
-        let surface = spin.length() * self.radius;
+        let speed = math::length(vel);
+        let surface = math::length(spin) * self.radius;
         let denom = self.fit.l0 * surface + self.fit.l1 * speed;
         if denom == 0.0 {
             return DVec3::ZERO;
@@ -77,7 +78,7 @@ impl Forces {
     /// [`Forces::accel`] with the spin's magnitude computed once for a whole step.
     #[inline]
     pub(crate) fn accel_spin(&self, vel: DVec3, spin: &Spin) -> DVec3 {
-        let speed = vel.length();
+        let speed = math::length(vel);
         let surface = spin.surface;
         let spin = spin.vector;
         let cd = self.fit.drag(speed, surface);
@@ -103,7 +104,7 @@ impl Spin {
     pub fn new(f: &Forces, vector: DVec3) -> Spin {
         Spin {
             vector,
-            surface: vector.length() * f.radius,
+            surface: math::length(vector) * f.radius,
         }
     }
 }

@@ -188,7 +188,7 @@ impl Slot {
         self.state = s;
         self.steps = self.steps.saturating_add(1);
         let t_end = t0 + h;
-        let horizontal = DVec3::new(s.pos.x, 0.0, s.pos.z).length();
+        let horizontal = crate::math::length(DVec3::new(s.pos.x, 0.0, s.pos.z));
         let reason = if s.pos.y < r {
             // Sank below the surface within one step of a bounce: it no longer flies.
             Some(OutReason::AtRest)
