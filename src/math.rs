@@ -8,15 +8,16 @@
 
 /// Square root (exactly rounded, IEEE 754, so the same bits everywhere).
 ///
-/// On wasm32 this is the `f64.sqrt` instruction: `libm`'s portable version is a software
-/// square root there (its intrinsic needs a nightly feature), several times slower.
+/// With `std` this is `f64::sqrt`, the hardware instruction (`f64.sqrt` on wasm32);
+/// `libm`'s portable version, used without `std`, is a software square root on wasm32
+/// (its intrinsic needs a nightly feature), several times slower. Both are exactly rounded.
 #[inline]
 pub fn sqrt(x: f64) -> f64 {
-    #[cfg(target_arch = "wasm32")]
+    #[cfg(feature = "std")]
     {
-        core::arch::wasm32::f64_sqrt(x)
+        x.sqrt()
     }
-    #[cfg(not(target_arch = "wasm32"))]
+    #[cfg(not(feature = "std"))]
     {
         libm::sqrt(x)
     }
