@@ -620,24 +620,17 @@ impl<P: ShotProblem> Fast<'_, P> {
     fn regula_falsi(
         &mut self,
         m: Model,
-        mut lo: f64,
-        mut flo: f64,
-        mut hi: f64,
-        mut fhi: f64,
+        lo: f64,
+        flo: f64,
+        hi: f64,
+        fhi: f64,
         mut eval: impl FnMut(&mut Self, f64) -> R<Option<Eval>>,
     ) -> R<Option<Eval>> {
         let target = self.p.target();
         let eps = self.eps_of(m);
-        let mut side = 0i8;
+        let mut b = Bracket::new(lo, flo, hi, fhi);
         for _ in 0..60 {
-            let span = hi - lo;
-            let x = if fhi.is_finite() {
-                let t = lo - flo * span / (fhi - flo);
-                // Keep clear of the ends so an unbalanced bracket still shrinks.
-                t.max(lo + 1e-3 * span).min(hi - 1e-3 * span)
-            } else {
-                lo + 0.5 * span
-            };
+            let x = b.next();
             let mx = match eval(self, x)? {
                 Some(e) => {
                     let mx = e.miss(target);
@@ -648,22 +641,8 @@ impl<P: ShotProblem> Fast<'_, P> {
                 }
                 None => f64::INFINITY,
             };
-            if mx < 0.0 {
-                lo = x;
-                flo = mx;
-                if side == -1 {
-                    fhi *= 0.5;
-                }
-                side = -1;
-            } else {
-                hi = x;
-                fhi = mx;
-                if side == 1 {
-                    flo *= 0.5;
-                }
-                side = 1;
-            }
-            if hi - lo <= 1e-14 * (1.0 + math::abs(hi)) {
+            b.update(x, mx);
+            if b.hi - b.lo <= 1e-14 * (1.0 + math::abs(b.hi)) {
                 break;
             }
         }
@@ -958,63 +937,97 @@ impl<P: ShotProblem> Fast<'_, P> {
         if kind == AlphaMin {
             ends = [(a.w, a.e.z[0]), (b.w, b.e.z[0])];
         }
-        let (Some((mut sa, _)), Some((mut sb, _))) = (
+        let (Some((sa, _)), Some((sb, _))) = (
             switch(self, ends[0].0, ends[0].1)?,
             switch(self, ends[1].0, ends[1].1)?,
         ) else {
             return Ok(());
         };
-        let (mut lo, mut hi) = (a.w, b.w);
         if sa * sb > 0.0 {
             return Ok(());
         }
+        let mut br = Bracket::new(a.w, sa, b.w, sb);
         let tol = if free == Free::Spin {
             COARSE_EPS
         } else {
             0.5 * NET_EPS
         };
         let mut guess = ends[0].1;
-        let mut side = 0i8;
         for _ in 0..16 {
-            let span = hi - lo;
-            let w = (lo - sa * span / (sb - sa))
-                .max(lo + 1e-3 * span)
-                .min(hi - 1e-3 * span);
+            let span = br.hi - br.lo;
+            let w = br.next();
             let Some((sw, e)) = switch(self, w, guess)? else {
                 return Ok(());
             };
             guess = if kind == AlphaMin { e.z[0] } else { e.z[1] };
             if math::abs(sw) <= tol || span < 1e-9 {
-                if e.clears() || free == Free::Spin {
-                    let p = Point {
+                if e.clears() && best.is_none_or(|b| e.time < b.e.time) {
+                    *best = Some(Point {
                         w,
                         e,
                         kind,
                         slope: f64::NAN,
                         free,
-                    };
-                    if e.clears() && best.is_none_or(|b| e.time < b.e.time) {
-                        *best = Some(p);
-                    }
+                    });
                 }
                 return Ok(());
             }
-            if (sw < 0.0) == (sa < 0.0) {
-                lo = w;
-                sa = sw;
-                if side == -1 {
-                    sb *= 0.5;
-                }
-                side = -1;
-            } else {
-                hi = w;
-                sb = sw;
-                if side == 1 {
-                    sa *= 0.5;
-                }
-                side = 1;
-            }
+            br.update(w, sw);
         }
         Ok(())
+    }
+}
+
+/// A sign-change bracket `[lo, hi]` (values `flo`, `fhi`) for Illinois regula falsi.
+struct Bracket {
+    lo: f64,
+    flo: f64,
+    hi: f64,
+    fhi: f64,
+    side: i8,
+}
+
+impl Bracket {
+    fn new(lo: f64, flo: f64, hi: f64, fhi: f64) -> Bracket {
+        Bracket {
+            lo,
+            flo,
+            hi,
+            fhi,
+            side: 0,
+        }
+    }
+
+    /// The false-position point, kept 0.1 % of the span from the ends so an unbalanced
+    /// bracket still shrinks (the midpoint while an end value is infinite).
+    fn next(&self) -> f64 {
+        let span = self.hi - self.lo;
+        if self.fhi.is_finite() && self.flo.is_finite() {
+            (self.lo - self.flo * span / (self.fhi - self.flo))
+                .max(self.lo + 1e-3 * span)
+                .min(self.hi - 1e-3 * span)
+        } else {
+            self.lo + 0.5 * span
+        }
+    }
+
+    /// Moves the end whose value has the sign of `f` to `x`; when the same end moves twice in
+    /// a row, halves the other end's value (the Illinois modification).
+    fn update(&mut self, x: f64, f: f64) {
+        if (f < 0.0) == (self.flo < 0.0) {
+            self.lo = x;
+            self.flo = f;
+            if self.side == -1 {
+                self.fhi *= 0.5;
+            }
+            self.side = -1;
+        } else {
+            self.hi = x;
+            self.fhi = f;
+            if self.side == 1 {
+                self.flo *= 0.5;
+            }
+            self.side = 1;
+        }
     }
 }
