@@ -1,4 +1,6 @@
-//! Plain-data mirrors of the core's types for serde-wasm-bindgen, and their conversions.
+//! Plain-data mirrors of the core's types and their conversions: inputs are read field by
+//! field with `js_sys::Reflect` (hand-written readers are a fraction of the size of serde's
+//! generic deserialisers in the wasm module); outputs are serialised with serde-wasm-bindgen.
 
 use crate::aim::{AimRequest, AimResult, Bounds, Method, Range, Reason, Status, Termination};
 use crate::court::{Area, Net, Region, ServiceBox, Side, Surface};
@@ -9,19 +11,123 @@ use crate::sim::{Call, Event, EventKind, OutReason, SimConfig};
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
 use glam::DVec3;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 pub fn js_error(e: Error) -> JsError {
     JsError::new(&e.to_string())
 }
 
-pub fn from_js<T: serde::de::DeserializeOwned>(
-    v: JsValue,
-    what: &str,
-) -> core::result::Result<T, JsError> {
-    serde_wasm_bindgen::from_value(v)
-        .map_err(|e| JsError::new(&alloc::format!("invalid {what}: {e}")))
+/// Reads a JS value into a conversion type; `what` names it in error messages.
+pub fn from_js<T: FromJs>(v: JsValue, what: &str) -> core::result::Result<T, JsError> {
+    let obj = Obj::root(&v).map_err(|e| JsError::new(&alloc::format!("invalid {what}: {e}")))?;
+    T::from_js(&obj).map_err(|e| JsError::new(&alloc::format!("invalid {what}: {e}")))
+}
+
+/// A conversion type read field by field from a JS object (hand-written: much smaller in
+/// the wasm module than serde's generic deserialisers).
+pub trait FromJs: Sized {
+    fn from_js(obj: &Obj) -> core::result::Result<Self, String>;
+}
+
+/// A JS object being read, with its dotted path for messages.
+pub struct Obj {
+    value: JsValue,
+    path: String,
+}
+
+impl Obj {
+    fn root(v: &JsValue) -> core::result::Result<Obj, String> {
+        if !v.is_object() {
+            return Err("expected an object".into());
+        }
+        Ok(Obj {
+            value: v.clone(),
+            path: String::new(),
+        })
+    }
+
+    fn name(&self, key: &str) -> String {
+        alloc::format!("{}{key}", self.path)
+    }
+
+    fn get(&self, key: &str) -> Option<JsValue> {
+        let v = js_sys::Reflect::get(&self.value, &JsValue::from_str(key)).ok()?;
+        (!v.is_undefined() && !v.is_null()).then_some(v)
+    }
+
+    fn opt_f64(&self, key: &str) -> core::result::Result<Option<f64>, String> {
+        match self.get(key) {
+            None => Ok(None),
+            Some(v) => v
+                .as_f64()
+                .map(Some)
+                .ok_or_else(|| alloc::format!("`{}` must be a number", self.name(key))),
+        }
+    }
+
+    fn f64(&self, key: &str) -> core::result::Result<f64, String> {
+        self.opt_f64(key)?
+            .ok_or_else(|| alloc::format!("missing field `{}`", self.name(key)))
+    }
+
+    fn opt_u32(&self, key: &str) -> core::result::Result<Option<u32>, String> {
+        match self.opt_f64(key)? {
+            None => Ok(None),
+            Some(x) if x >= 0.0 && x <= u32::MAX as f64 && x == libm::trunc(x) => {
+                Ok(Some(x as u32))
+            }
+            Some(_) => Err(alloc::format!(
+                "`{}` must be a whole number >= 0",
+                self.name(key)
+            )),
+        }
+    }
+
+    fn opt_str(&self, key: &str) -> core::result::Result<Option<String>, String> {
+        match self.get(key) {
+            None => Ok(None),
+            Some(v) => v
+                .as_string()
+                .map(Some)
+                .ok_or_else(|| alloc::format!("`{}` must be a string", self.name(key))),
+        }
+    }
+
+    fn array<const N: usize>(&self, key: &str) -> core::result::Result<[f64; N], String> {
+        let bad = || alloc::format!("`{}` must be an array of {N} numbers", self.name(key));
+        let v = self
+            .get(key)
+            .ok_or_else(|| alloc::format!("missing field `{}`", self.name(key)))?;
+        if !js_sys::Array::is_array(&v) {
+            return Err(bad());
+        }
+        let a = js_sys::Array::from(&v);
+        if a.length() != N as u32 {
+            return Err(bad());
+        }
+        let mut out = [0.0; N];
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = a.get(i as u32).as_f64().ok_or_else(bad)?;
+        }
+        Ok(out)
+    }
+
+    fn opt_obj(&self, key: &str) -> core::result::Result<Option<Obj>, String> {
+        match self.get(key) {
+            None => Ok(None),
+            Some(v) if v.is_object() => Ok(Some(Obj {
+                value: v,
+                path: alloc::format!("{}{key}.", self.path),
+            })),
+            Some(_) => Err(alloc::format!("`{}` must be an object", self.name(key))),
+        }
+    }
+
+    fn obj(&self, key: &str) -> core::result::Result<Obj, String> {
+        self.opt_obj(key)?
+            .ok_or_else(|| alloc::format!("missing field `{}`", self.name(key)))
+    }
 }
 
 pub fn to_js<T: Serialize>(v: &T) -> core::result::Result<JsValue, JsError> {
@@ -38,8 +144,7 @@ fn a3(v: DVec3) -> [f64; 3] {
 }
 
 /// `{ radius?, mass?, inertiaFactor? }` (m, kg, fraction of m·r²).
-#[derive(Deserialize, Default)]
-#[serde(rename_all = "camelCase")]
+#[derive(Default)]
 pub struct BallJs {
     radius: Option<f64>,
     mass: Option<f64>,
@@ -49,8 +154,6 @@ pub struct BallJs {
 /// A surface: `{ preset: "hard" | "clay" | "grass" }` or
 /// `{ restitution, friction, tangentialRestitution? }`. (The JS entry point turns a bare
 /// preset name into the first form.)
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase")]
 pub struct SurfaceJs {
     preset: Option<String>,
     restitution: Option<f64>,
@@ -84,8 +187,7 @@ impl SurfaceJs {
 }
 
 /// Simulation and aim configuration; every field optional (ITF defaults).
-#[derive(Deserialize, Default)]
-#[serde(rename_all = "camelCase")]
+#[derive(Default)]
 pub struct ConfigJs {
     ball: Option<BallJs>,
     air_density: Option<f64>,
@@ -183,7 +285,7 @@ impl ConfigJs {
 }
 
 /// A ball's state: `{ position, velocity, spin }`, each `[x, y, z]` (m, m/s, rad/s).
-#[derive(Deserialize, Serialize)]
+#[derive(Serialize)]
 pub struct StateJs {
     pub position: [f64; 3],
     pub velocity: [f64; 3],
@@ -211,17 +313,13 @@ impl StateJs {
 }
 
 /// A launch: `{ origin: [x,y,z], speed, elevation, azimuth?, spin?, sidespin? }`.
-#[derive(Deserialize, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Serialize)]
 pub struct LaunchJs {
     origin: [f64; 3],
     speed: f64,
     elevation: f64,
-    #[serde(default)]
     azimuth: f64,
-    #[serde(default)]
     spin: f64,
-    #[serde(default)]
     sidespin: f64,
 }
 
@@ -399,8 +497,6 @@ impl From<&Event> for EventJs {
 type Pair = [f64; 2];
 
 /// `{ speed: [min,max] m/s, elevation: [min,max] rad, spin: [min,max] rad/s }`.
-#[derive(Deserialize)]
-
 pub struct BoundsJs {
     speed: Pair,
     elevation: Pair,
@@ -408,8 +504,6 @@ pub struct BoundsJs {
 }
 
 /// The aim request.
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase")]
 pub struct AimRequestJs {
     contact: [f64; 3],
     target: [f64; 2],
@@ -567,5 +661,97 @@ impl From<&Comparison> for CompareJs {
                 })
                 .collect(),
         }
+    }
+}
+
+impl FromJs for BallJs {
+    fn from_js(o: &Obj) -> core::result::Result<Self, String> {
+        Ok(BallJs {
+            radius: o.opt_f64("radius")?,
+            mass: o.opt_f64("mass")?,
+            inertia_factor: o.opt_f64("inertiaFactor")?,
+        })
+    }
+}
+
+impl FromJs for SurfaceJs {
+    fn from_js(o: &Obj) -> core::result::Result<Self, String> {
+        Ok(SurfaceJs {
+            preset: o.opt_str("preset")?,
+            restitution: o.opt_f64("restitution")?,
+            friction: o.opt_f64("friction")?,
+            tangential_restitution: o.opt_f64("tangentialRestitution")?,
+        })
+    }
+}
+
+impl FromJs for ConfigJs {
+    fn from_js(o: &Obj) -> core::result::Result<Self, String> {
+        Ok(ConfigJs {
+            ball: o
+                .opt_obj("ball")?
+                .map(|b| BallJs::from_js(&b))
+                .transpose()?,
+            air_density: o.opt_f64("airDensity")?,
+            gravity: o.opt_f64("gravity")?,
+            aero: o.opt_str("aero")?,
+            integrator: o.opt_str("integrator")?,
+            step: o.opt_f64("step")?,
+            max_time: o.opt_f64("maxTime")?,
+            surface: o
+                .opt_obj("surface")?
+                .map(|b| SurfaceJs::from_js(&b))
+                .transpose()?,
+            net: o.opt_str("net")?,
+            max_bounces: o.opt_u32("maxBounces")?,
+            rest_speed: o.opt_f64("restSpeed")?,
+            max_frame: o.opt_f64("maxFrame")?,
+        })
+    }
+}
+
+impl FromJs for StateJs {
+    fn from_js(o: &Obj) -> core::result::Result<Self, String> {
+        Ok(StateJs {
+            position: o.array("position")?,
+            velocity: o.array("velocity")?,
+            spin: o.array("spin")?,
+        })
+    }
+}
+
+impl FromJs for LaunchJs {
+    fn from_js(o: &Obj) -> core::result::Result<Self, String> {
+        Ok(LaunchJs {
+            origin: o.array("origin")?,
+            speed: o.f64("speed")?,
+            elevation: o.f64("elevation")?,
+            azimuth: o.opt_f64("azimuth")?.unwrap_or(0.0),
+            spin: o.opt_f64("spin")?.unwrap_or(0.0),
+            sidespin: o.opt_f64("sidespin")?.unwrap_or(0.0),
+        })
+    }
+}
+
+impl FromJs for AimRequestJs {
+    fn from_js(o: &Obj) -> core::result::Result<Self, String> {
+        let b = o.obj("bounds")?;
+        Ok(AimRequestJs {
+            contact: o.array("contact")?,
+            target: o.array("target")?,
+            bounds: BoundsJs {
+                speed: b.array("speed")?,
+                elevation: b.array("elevation")?,
+                spin: b.array("spin")?,
+            },
+            method: o.opt_str("method")?,
+            margin: o.opt_f64("margin")?,
+            tolerance: o.opt_f64("tolerance")?,
+            max_flights: o.opt_u32("maxFlights")?,
+            config: o
+                .opt_obj("config")?
+                .map(|c| ConfigJs::from_js(&c))
+                .transpose()?,
+        })
     }
 }
