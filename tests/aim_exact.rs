@@ -41,56 +41,50 @@ fn fly(r: &AimResult, dt: f64) -> (DVec3, f64) {
     panic!("never bounced: {r:?}");
 }
 
-fn check(method: Method) -> (usize, usize) {
+/// Aims every request with `method`; checks each hit through the simulation; returns which
+/// requests were hits.
+fn check(method: Method, reqs: &[AimRequest]) -> Vec<bool> {
     let cfg = SimConfig::default();
     let margin = cfg.flight.physics.ball.radius;
-    let mut hits = 0;
-    let reqs = common::aim_requests(N, 41);
-    for req in &reqs {
-        let req = AimRequest { method, ..*req };
-        let r = aim(&cfg.flight, &cfg.net, &req).unwrap();
-        if r.status != Status::Hit {
-            continue;
+    reqs.iter()
+        .map(|req| {
+            let req = AimRequest { method, ..*req };
+            let r = aim(&cfg.flight, &cfg.net, &req).unwrap();
+            if r.status != Status::Hit {
+                return false;
+            }
+            let target = DVec3::new(req.target.0, 0.0, req.target.1);
+            for dt in [1.0 / 30.0, 1.0 / 60.0, 1.0 / 144.0] {
+                let (p, clearance) = fly(&r, dt);
+                assert!(
+                    (p - target).length() < 1e-3,
+                    "{method:?} missed by {} m: {req:?}",
+                    (p - target).length()
+                );
+                assert!(
+                    clearance >= margin - 1e-9,
+                    "{method:?} cleared the net by {clearance} < {margin}: {req:?}"
+                );
+            }
+            true
+        })
+        .collect()
+}
+
+spin_test! {
+    /// All three methods over the same varied requests: every claimed hit is exact in the
+    /// simulation, and `fast` hits every target that either paper method hits.
+    fn hits_are_exact_and_fast_misses_nothing_the_paper_methods_hit() {
+        let reqs = common::aim_requests(N, 41);
+        let fast = check(Method::Fast, &reqs);
+        let nested = check(Method::Nested, &reqs);
+        let penalty = check(Method::Penalty, &reqs);
+        let count = |v: &[bool]| v.iter().filter(|h| **h).count();
+        eprintln!("hits over {} requests: fast {}, nested {}, penalty {}", reqs.len(), count(&fast), count(&nested), count(&penalty));
+        for i in 0..reqs.len() {
+            assert!(fast[i] || !(nested[i] || penalty[i]), "fast missed a target a paper method hits: {:?}", reqs[i]);
         }
-        hits += 1;
-        let target = DVec3::new(req.target.0, 0.0, req.target.1);
-        for dt in [1.0 / 30.0, 1.0 / 60.0, 1.0 / 144.0] {
-            let (p, clearance) = fly(&r, dt);
-            assert!(
-                (p - target).length() < 1e-3,
-                "{method:?} missed by {} m: {req:?}",
-                (p - target).length()
-            );
-            assert!(
-                clearance >= margin - 1e-9,
-                "{method:?} cleared the net by {clearance} < {margin}: {req:?}"
-            );
-        }
-    }
-    (hits, reqs.len())
-}
-
-spin_test! {
-    fn fast_hits_are_exact() {
-        let (hits, n) = check(Method::Fast);
-        eprintln!("fast: {hits}/{n} hits");
-        assert!(hits * 10 >= n * 9, "fast hit only {hits}/{n}");
-    }
-}
-
-spin_test! {
-    fn nested_hits_are_exact() {
-        let (hits, n) = check(Method::Nested);
-        eprintln!("nested: {hits}/{n} hits");
-        assert!(hits * 2 >= n, "nested hit only {hits}/{n}");
-    }
-}
-
-spin_test! {
-    fn penalty_hits_are_exact() {
-        let (hits, n) = check(Method::Penalty);
-        eprintln!("penalty: {hits}/{n} hits");
-        assert!(hits * 2 >= n, "penalty hit only {hits}/{n}");
+        assert!(count(&fast) * 10 >= reqs.len() * 9, "fast hit only {}/{}", count(&fast), reqs.len());
     }
 }
 

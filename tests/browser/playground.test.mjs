@@ -83,6 +83,7 @@ test("the main thread keeps drawing while the slow method aims", async () => {
   assert.ok(frames.length > 10, `${frames.length} frames`);
   let gap = 0;
   for (let i = 1; i < frames.length; i++) gap = Math.max(gap, frames[i] - frames[i - 1]);
+  console.log(`frames while nested aimed: ${frames.length}, longest gap ${gap.toFixed(1)} ms`);
   assert.ok(gap <= 50, `longest frame gap ${gap.toFixed(1)} ms while aiming`);
   await page.selectOption("#method", "fast");
 });
