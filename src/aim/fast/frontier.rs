@@ -1,0 +1,210 @@
+//! The frontier at one spin: the fastest on-target shot that clears the net.
+
+use super::{Fast, Free, Kind, LowRoot, Model, Point, NET_EPS, NET_SOLVE_FLIGHTS, R};
+use crate::aim::{Eval, ShotProblem};
+use crate::math;
+
+impl<P: ShotProblem> Fast<'_, P> {
+    /// The fastest on-target, net-clearing shot with spin `w`, if any.
+    pub(super) fn frontier(&mut self, m: Model, w: f64) -> R<Option<Point>> {
+        let [vb, ab, _] = self.bounds();
+        // Next to a net-limited spin the frontier is most likely net-limited too: go straight
+        // to the net solve from the neighbour's solution; it is the frontier if it needs no
+        // more than full speed.
+        let near = 0.02 * self.bounds()[2].width() + 1.0;
+        if let Some((v, a, Kind::Net, _)) = self.warm_kind.filter(|k| math::abs(k.3 - w) <= near) {
+            if let Some(e) = self.net_solve(m, w, None, (a, v))? {
+                if e.z[0] < vb.max && e.z[1] > ab.min {
+                    let p = Point {
+                        w,
+                        e,
+                        kind: Kind::Net,
+                        slope: f64::NAN,
+                        free: Free::SpeedAlpha,
+                    };
+                    self.warm = Some((e.z[0], e.z[1]));
+                    self.warm_kind = Some((e.z[0], e.z[1], Kind::Net, w));
+                    return Ok(Some(p));
+                }
+            }
+        }
+        let guess = match self.warm {
+            Some((_, a)) => a,
+            None => self.vacuum_guess(vb.max),
+        };
+        let root = self.low_root(m, vb.max, w, guess)?;
+        let point = |e: Eval, kind| Point {
+            w,
+            e,
+            kind,
+            slope: f64::NAN,
+            free: Free::of(kind),
+        };
+        // The lowest elevation with a speed in bounds (full speed, or α_min), then up the
+        // landing curve to the net if the net is in the way.
+        let start = match root {
+            LowRoot::Root(e) => Some((e, Kind::SpeedMax)),
+            LowRoot::LongAtMin => {
+                let warm_v = self.warm.map(|(v, _)| v);
+                self.speed_root(m, ab.min, w, warm_v)?
+                    .map(|e| (e, Kind::AlphaMin))
+            }
+            LowRoot::Short => None,
+        };
+        let found = match start {
+            Some((e, kind)) if e.clears() => Some(point(e, kind)),
+            Some((e, _)) => {
+                let lo = e.clearance.map(|c| (e.z[1], c - NET_EPS, e.z[0]));
+                let guess = self
+                    .parabola_guess(&e)
+                    .map(|(v, a)| (a, v))
+                    .unwrap_or((e.z[1] + 0.05, e.z[0]));
+                self.net_solve(m, w, lo, guess)?
+                    .map(|n| point(n, Kind::Net))
+            }
+            None => None,
+        };
+        if let Some(p) = found {
+            self.warm = Some((p.e.z[0], p.e.z[1]));
+            self.warm_kind = Some((p.e.z[0], p.e.z[1], p.kind, w));
+        }
+        Ok(found)
+    }
+
+    /// Drag-free low-trajectory elevation for speed `v` as a first guess (rad).
+    pub(super) fn vacuum_guess(&self, v: f64) -> f64 {
+        let ab = self.bounds()[1];
+        let x = self.p.target();
+        let g = 9.81;
+        // A typical 1 m contact height: the guess only has to start the secant iteration.
+        let h = 1.0;
+        let v2 = v * v;
+        let disc = v2 * v2 - g * (g * x * x - 2.0 * h * v2);
+        let a = if disc >= 0.0 && x > 0.0 {
+            libm::atan((v2 - math::sqrt(disc)) / (g * x))
+        } else {
+            0.5
+        };
+        ab.clamp(a + 0.01)
+    }
+
+    /// `(v, α)` of the drag-free parabola from the contact point through the required height
+    /// over the net and the target, with gravity replaced by the effective downward
+    /// acceleration (gravity, drag, Magnus lumped) that makes such a parabola land where the
+    /// flight `e` did.
+    pub(super) fn parabola_guess(&self, e: &Eval) -> Option<(f64, f64)> {
+        let geo = self.p.geometry()?;
+        let (h0, dn, hn) = (geo.height, geo.net_distance, geo.net_height + NET_EPS);
+        let x = self.p.target();
+        let [v, a, _] = e.z;
+        let c = v * math::cos(a);
+        if !(c > 0.0 && e.distance > 0.0 && dn > 0.0 && dn < x) {
+            return None;
+        }
+        let t = e.distance / c;
+        let g_eff = 2.0 * (h0 + v * math::sin(a) * t) / (t * t);
+        let kk = (-h0 - x * (hn - h0) / dn) / (x * (dn - x));
+        let tt = (hn - h0 + kk * dn * dn) / dn;
+        if !(g_eff > 0.0 && kk > 0.0) {
+            return None;
+        }
+        let v2 = g_eff * (1.0 + tt * tt) / (2.0 * kk);
+        Some((math::sqrt(v2), libm::atan(tt)))
+    }
+
+    /// The fastest point of the landing curve at spin `w` that clears the net exactly.
+    ///
+    /// Along the landing curve parameterised by elevation (each elevation has one landing
+    /// speed), both the clearance at the net and the flight time grow with elevation, on the
+    /// low and the high (lob) side of the peak alike, so the fastest net-clearing shot is
+    /// the lowest elevation whose clearance is `NET_EPS`: regula falsi on it. `lo` is a known
+    /// elevation below it (with its clearance and speed), `guess` a first elevation and speed.
+    pub(super) fn net_solve(
+        &mut self,
+        m: Model,
+        w: f64,
+        lo: Option<(f64, f64, f64)>,
+        guess: (f64, f64),
+    ) -> R<Option<Eval>> {
+        let ab = self.bounds()[1];
+        let g = |e: &Eval| e.clearance.map(|c| c - NET_EPS);
+        let budget_start = self.p.flights();
+        let mut lo = lo;
+        let mut hi: Option<(f64, f64, f64, Eval)> = None;
+        let mut prev: Option<(f64, f64)> = lo.map(|l| (l.0, l.1));
+        let mut x = match lo {
+            Some(l) if guess.0 <= l.0 => ab.clamp(l.0 + 0.05),
+            _ => ab.clamp(guess.0),
+        };
+        let mut vg = guess.1;
+        let mut k = None;
+        let mut side = 0i8;
+        for _ in 0..16 {
+            if self.p.flights() - budget_start > NET_SOLVE_FLIGHTS {
+                return Ok(None);
+            }
+            let Some((e, kn)) = self.speed_root_near(m, x, w, vg, k)? else {
+                // No speed in the bounds lands this elevation on the target: look lower.
+                match lo {
+                    Some(l) if x - l.0 > 1e-9 => {
+                        x = 0.5 * (l.0 + x);
+                        continue;
+                    }
+                    _ => return Ok(None),
+                }
+            };
+            k = Some(kn);
+            vg = e.z[0];
+            let Some(gx) = g(&e) else { return Ok(None) };
+            if math::abs(gx) <= 0.5 * NET_EPS {
+                return Ok(Some(e));
+            }
+            if gx < 0.0 {
+                if x >= ab.max {
+                    return Ok(None);
+                }
+                lo = Some((x, gx, e.z[0]));
+                if side == -1 {
+                    if let Some(h) = hi.as_mut() {
+                        h.1 *= 0.5;
+                    }
+                }
+                side = -1;
+            } else {
+                if x <= ab.min {
+                    // Clears already at the lowest elevation.
+                    return Ok(Some(e));
+                }
+                hi = Some((x, gx, e.z[0], e));
+                if side == 1 {
+                    if let Some(l) = lo.as_mut() {
+                        l.1 *= 0.5;
+                    }
+                }
+                side = 1;
+            }
+            let next = match (lo, hi) {
+                (Some((xl, gl, _)), Some((xh, gh, _, _))) => {
+                    let span = xh - xl;
+                    if span < 1e-12 {
+                        return Ok(hi.map(|h| h.3));
+                    }
+                    (xl - gl * span / (gh - gl))
+                        .max(xl + 1e-3 * span)
+                        .min(xh - 1e-3 * span)
+                }
+                _ => {
+                    let slope = match prev {
+                        Some((xp, gp)) if xp != x && gp != gx => (gx - gp) / (x - xp),
+                        _ => 5.0,
+                    };
+                    let step = -gx / slope.max(0.5);
+                    ab.clamp(x + step.clamp(-0.3, 0.3))
+                }
+            };
+            prev = Some((x, gx));
+            x = next;
+        }
+        Ok(hi.map(|h| h.3))
+    }
+}

@@ -1,0 +1,212 @@
+//! `fast`: our solver, exact and quick.
+//!
+//! **Exact**: the returned shot is a real flight with the simulation's own integrator and
+//! step, on target to a hundredth of the tolerance, clearing the net by the margin.
+//!
+//! **Quick**: it searches on a cheap model of the same physics (RK4 at 1/15 s: a quarter of
+//! the force evaluations of Heun at 1/120 s, and within a fraction of a millimetre of it),
+//! then polishes the winner on the exact flight with Newton/secant steps that reuse the
+//! coarse model's derivatives, which takes two or three exact flights.
+//!
+//! The search exploits the problem's structure. For a fixed spin `ω` the fastest shot on
+//! target is on the *frontier* of feasibility (the paper's "maximal speed" idea, made exact
+//! per spin), one of three kinds:
+//! - [`Kind::SpeedMax`]: at `v_max`, the low root in elevation of `x̄(v, α, ω) = X` (secant
+//!   or regula falsi from a warm start), when it clears the net;
+//! - [`Kind::AlphaMin`]: when even `α_min` goes long at `v_max`, the speed at which `α_min`
+//!   lands on the target;
+//! - [`Kind::Net`]: when the net is in the way, the fastest point of the landing curve where
+//!   the ball clears the net exactly (regula falsi along the curve).
+//!
+//! The frontier time `T(ω)` is then minimised over the spin bounds from its one-sided slopes
+//! (finite differences of the frontier, warm-started): if the slopes at the bounds both point
+//! outwards the better bound wins; otherwise a bracket `T'(a) < 0 < T'(b)` is shrunk by secant
+//! steps on `T'` where the frontier kind is the same at both ends, and by regula falsi on the
+//! switching function (clearance, or long-at-`α_min`) where the kinds differ, which puts the
+//! step right on the kink where the optimum usually sits.
+//!
+//! Files: `spin` (the outer search over spin and the kink solve), `frontier` (one spin's
+//! fastest shot, including the net solve), `roots` (the 1-D roots and their bracket),
+//! `polish` (the exact finish).
+
+mod frontier;
+mod polish;
+mod roots;
+mod spin;
+
+use super::{keep_best, Eval, OutOfBudget, Range, ShotProblem, SolverOutput, Termination};
+
+/// Exact-model root precision as a fraction of the request's tolerance.
+const PRECISION: f64 = 0.01;
+/// Coarse-model root precision, m.
+const COARSE_EPS: f64 = 1e-5;
+/// Net clearance aimed at when the net constraint is active, m (just above zero, so rounding
+/// never leaves the ball under the required height).
+const NET_EPS: f64 = 1e-5;
+/// Most flights one net solve may take before it gives up on that spin.
+const NET_SOLVE_FLIGHTS: u32 = 60;
+/// Most frontier points remembered.
+const CACHE: usize = 64;
+/// Spin step of the frontier slope, rad/s.
+const DW: f64 = 0.5;
+/// Iterations of the spin bracket at most.
+const OUTER_ITERS: u32 = 14;
+/// Spin resolution of the bracket, rad/s.
+const SPIN_TOL: f64 = 0.05;
+/// The bracket stops once the frontier time cannot vary by more than this inside it, s.
+const TIME_TOL: f64 = 2e-6;
+
+/// Runs the solver on `p`, with landing tolerance `tol` (m).
+pub fn solve<P: ShotProblem>(p: &mut P, tol: f64) -> SolverOutput {
+    let mut s = Fast {
+        p,
+        eps: tol * PRECISION,
+        iterations: 0,
+        warm: None,
+        warm_kind: None,
+        cache: alloc::vec::Vec::new(),
+        best: None,
+    };
+    let termination = match s.run() {
+        Ok(t) => t,
+        Err(OutOfBudget) => Termination::FlightBudget,
+    };
+    SolverOutput {
+        best: s.best,
+        iterations: s.iterations,
+        termination,
+    }
+}
+
+/// Which constraint limits the fastest shot at a given spin.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Full speed; the net is not in the way.
+    SpeedMax,
+    /// The lowest elevation still goes long at full speed: speed is reduced.
+    AlphaMin,
+    /// The net limits speed: the ball clears it exactly.
+    Net,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Model {
+    Coarse,
+    Exact,
+}
+
+/// A frontier point.
+#[derive(Clone, Copy, Debug)]
+struct Point {
+    w: f64,
+    e: Eval,
+    kind: Kind,
+    /// One-sided slope dT/dω (s per rad/s).
+    slope: f64,
+    /// The variables the exact polish solves for (the rest stay at their coarse values).
+    free: Free,
+}
+
+/// Free variables of the exact polish: one for the landing equation alone, two when the net
+/// constraint is active too.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Free {
+    /// Elevation (full speed, spin fixed).
+    Alpha,
+    /// Speed (lowest elevation, spin fixed).
+    Speed,
+    /// Spin (full speed and lowest elevation: the speed/elevation kink).
+    Spin,
+    /// Speed and elevation (net-limited, spin fixed).
+    SpeedAlpha,
+    /// Elevation and spin (full speed, net-limited: the speed/net kink).
+    AlphaSpin,
+    /// Speed and spin (lowest elevation, net-limited: the elevation/net kink).
+    SpeedSpin,
+}
+
+impl Free {
+    fn of(kind: Kind) -> Free {
+        match kind {
+            Kind::SpeedMax => Free::Alpha,
+            Kind::AlphaMin => Free::Speed,
+            Kind::Net => Free::SpeedAlpha,
+        }
+    }
+
+    fn vars(self) -> &'static [usize] {
+        match self {
+            Free::Alpha => &[1],
+            Free::Speed => &[0],
+            Free::Spin => &[2],
+            Free::SpeedAlpha => &[0, 1],
+            Free::AlphaSpin => &[1, 2],
+            Free::SpeedSpin => &[0, 2],
+        }
+    }
+}
+
+/// Outcome of the search for the low elevation root at fixed `(v, ω)`.
+enum LowRoot {
+    Root(Eval),
+    LongAtMin,
+    Short,
+}
+
+type R<T> = Result<T, OutOfBudget>;
+
+struct Fast<'a, P: ShotProblem> {
+    p: &'a mut P,
+    eps: f64,
+    iterations: u32,
+    /// Last frontier solution `(v, α)`: the warm start for the next spin.
+    warm: Option<(f64, f64)>,
+    /// Last frontier solution with its kind and spin.
+    warm_kind: Option<(f64, f64, Kind, f64)>,
+    /// Frontier points with slopes already computed: `(ω, slope step, point)`.
+    cache: alloc::vec::Vec<(f64, f64, Option<Point>)>,
+    best: Option<Eval>,
+}
+
+impl<P: ShotProblem> Fast<'_, P> {
+    fn bounds(&self) -> [Range; 3] {
+        self.p.bounds()
+    }
+
+    fn eval(&mut self, m: Model, z: [f64; 3]) -> R<Option<Eval>> {
+        match m {
+            Model::Coarse => self.p.evaluate_coarse(z),
+            Model::Exact => self.p.evaluate(z),
+        }
+    }
+
+    fn eps_of(&self, m: Model) -> f64 {
+        match m {
+            Model::Coarse => COARSE_EPS.max(self.eps),
+            Model::Exact => self.eps,
+        }
+    }
+
+    fn run(&mut self) -> R<Termination> {
+        let Some(point) = self.search()? else {
+            return Ok(Termination::Infeasible);
+        };
+        self.iterations += 1;
+        if let Some(e) = self.polish(&point)? {
+            keep_best(&mut self.best, e);
+        } else {
+            // The polish missed (a kink where the models disagree): solve the frontier at
+            // this spin on the exact model.
+            self.warm = Some((point.e.z[0], point.e.z[1]));
+            self.warm_kind = None;
+            if let Some(p) = self.frontier(Model::Exact, point.w)? {
+                keep_best(&mut self.best, p.e);
+            }
+        }
+        Ok(if self.best.is_some() {
+            Termination::Converged
+        } else {
+            Termination::Infeasible
+        })
+    }
+}

@@ -1,0 +1,310 @@
+//! One-dimensional roots of the landing equation in elevation or speed, and the Illinois
+//! bracket they share.
+
+use super::{Fast, LowRoot, Model, R};
+use crate::aim::{Eval, ShotProblem};
+use crate::math;
+
+impl<P: ShotProblem> Fast<'_, P> {
+    /// The lowest elevation at which `(v, ·, w)` lands on the target.
+    pub(super) fn low_root(&mut self, m: Model, v: f64, w: f64, guess: f64) -> R<LowRoot> {
+        let ab = self.bounds()[1];
+        let target = self.p.target();
+        let eps = self.eps_of(m);
+        let Some(e0) = self.eval(m, [v, ab.min, w])? else {
+            return Ok(LowRoot::LongAtMin);
+        };
+        let m0 = e0.miss(target);
+        if math::abs(m0) <= eps {
+            return Ok(LowRoot::Root(e0));
+        }
+        if m0 > 0.0 {
+            return Ok(LowRoot::LongAtMin);
+        }
+        if ab.width() == 0.0 {
+            return Ok(LowRoot::Short);
+        }
+        // Walk up from α_min with secant predictions until the target is bracketed.
+        let (mut lo, mut flo) = (ab.min, m0);
+        let mut x = if guess > ab.min { guess } else { ab.at(0.1) };
+        for _ in 0..30 {
+            let Some(e) = self.eval(m, [v, x, w])? else {
+                let r =
+                    self.regula_falsi(m, lo, flo, x, f64::INFINITY, |s, a| s.eval(m, [v, a, w]))?;
+                return Ok(r.map_or(LowRoot::Short, LowRoot::Root));
+            };
+            let mx = e.miss(target);
+            if math::abs(mx) <= eps {
+                return Ok(LowRoot::Root(e));
+            }
+            if mx > 0.0 {
+                let r = self.regula_falsi(m, lo, flo, x, mx, |s, a| s.eval(m, [v, a, w]))?;
+                return Ok(r.map_or(LowRoot::Short, LowRoot::Root));
+            }
+            if mx <= flo {
+                // Past the peak of range: the peak lies in [lo, x].
+                let r = match self.peak(m, v, w, lo, x)? {
+                    Some((xp, ep)) => {
+                        let mp = ep.miss(target);
+                        Some(
+                            self.regula_falsi(m, lo, flo, xp, mp, |s, a| s.eval(m, [v, a, w]))?
+                                .unwrap_or(ep),
+                        )
+                    }
+                    None => None,
+                };
+                return Ok(r.map_or(LowRoot::Short, LowRoot::Root));
+            }
+            if x >= ab.max {
+                return Ok(LowRoot::Short);
+            }
+            let slope = (mx - flo) / (x - lo);
+            let step = (-mx / slope).min(0.35);
+            lo = x;
+            flo = mx;
+            x = (x + step * 1.1).min(ab.max);
+        }
+        Ok(LowRoot::Short)
+    }
+
+    /// Golden-section search for the elevation of longest range in `[a, b]`; returns a point
+    /// whose range passes the target, if the peak does.
+    pub(super) fn peak(
+        &mut self,
+        m: Model,
+        v: f64,
+        w: f64,
+        mut a: f64,
+        mut b: f64,
+    ) -> R<Option<(f64, Eval)>> {
+        const G: f64 = 0.381_966_011_250_105_1;
+        let target = self.p.target();
+        let f = |s: &mut Self, x: f64| -> R<(f64, Option<Eval>)> {
+            Ok(match s.eval(m, [v, x, w])? {
+                Some(e) => (e.miss(target), Some(e)),
+                None => (f64::INFINITY, None),
+            })
+        };
+        let mut x1 = a + G * (b - a);
+        let mut x2 = b - G * (b - a);
+        let (mut f1, mut e1) = f(self, x1)?;
+        let (mut f2, mut e2) = f(self, x2)?;
+        for _ in 0..12 {
+            if f1 > 0.0 {
+                return Ok(e1.map(|e| (x1, e)));
+            }
+            if f2 > 0.0 {
+                return Ok(e2.map(|e| (x2, e)));
+            }
+            if b - a < 1e-4 {
+                break;
+            }
+            if f1 >= f2 {
+                b = x2;
+                x2 = x1;
+                f2 = f1;
+                e2 = e1;
+                x1 = a + G * (b - a);
+                (f1, e1) = f(self, x1)?;
+            } else {
+                a = x1;
+                x1 = x2;
+                f1 = f2;
+                e1 = e2;
+                x2 = b - G * (b - a);
+                (f2, e2) = f(self, x2)?;
+            }
+        }
+        Ok(None)
+    }
+
+    /// The speed at which elevation `a` lands on the target with spin `w`, if one in the
+    /// speed bounds does (range grows with speed).
+    pub(super) fn speed_root(
+        &mut self,
+        m: Model,
+        a: f64,
+        w: f64,
+        warm: Option<f64>,
+    ) -> R<Option<Eval>> {
+        let vb = self.bounds()[0];
+        let target = self.p.target();
+        let eps = self.eps_of(m);
+        // A warm start that already brackets saves the evaluation of one end.
+        if let Some(v) = warm.filter(|v| *v > vb.min && *v < vb.max) {
+            if let Some(e) = self.eval(m, [v, a, w])? {
+                let mv = e.miss(target);
+                if math::abs(mv) <= eps {
+                    return Ok(Some(e));
+                }
+                if mv > 0.0 {
+                    if let Some(e_lo) = self.eval(m, [vb.min, a, w])? {
+                        let m_lo = e_lo.miss(target);
+                        if m_lo > 0.0 {
+                            return Ok(None);
+                        }
+                        return self
+                            .regula_falsi(m, vb.min, m_lo, v, mv, |s, x| s.eval(m, [x, a, w]));
+                    }
+                    return Ok(None);
+                }
+                let m_hi = self
+                    .eval(m, [vb.max, a, w])?
+                    .map_or(f64::INFINITY, |e| e.miss(target));
+                return self.regula_falsi(m, v, mv, vb.max, m_hi, |s, x| s.eval(m, [x, a, w]));
+            }
+        }
+        let Some(e_lo) = self.eval(m, [vb.min, a, w])? else {
+            return Ok(None);
+        };
+        let m_lo = e_lo.miss(target);
+        if math::abs(m_lo) <= eps {
+            return Ok(Some(e_lo));
+        }
+        if m_lo > 0.0 {
+            return Ok(None);
+        }
+        let m_hi = self
+            .eval(m, [vb.max, a, w])?
+            .map_or(f64::INFINITY, |e| e.miss(target));
+        self.regula_falsi(m, vb.min, m_lo, vb.max, m_hi, |s, v| s.eval(m, [v, a, w]))
+    }
+
+    /// The speed that lands elevation `a` on the target at spin `w`: secant steps from the
+    /// guess `v0` (with slope `k` m per m/s when known), falling back to the bracketing
+    /// [`Fast::speed_root`]. Range grows with speed, so the root is unique.
+    pub(super) fn speed_root_near(
+        &mut self,
+        m: Model,
+        a: f64,
+        w: f64,
+        v0: f64,
+        k: Option<f64>,
+    ) -> R<Option<(Eval, f64)>> {
+        let vb = self.bounds()[0];
+        let target = self.p.target();
+        let eps = self.eps_of(m);
+        let v0 = vb.clamp(v0);
+        if let Some(mut e) = self.eval(m, [v0, a, w])? {
+            let (mut x, mut f) = (v0, e.miss(target));
+            let mut k = k
+                .filter(|k| *k > 0.0)
+                .unwrap_or_else(|| 2.0 * e.distance / v0.max(1.0));
+            for _ in 0..6 {
+                if math::abs(f) <= eps {
+                    return Ok(Some((e, k)));
+                }
+                let xn = vb.clamp(x - f / k);
+                if xn == x {
+                    // Pinned on a speed bound that the root lies beyond.
+                    return Ok(None);
+                }
+                let Some(en) = self.eval(m, [xn, a, w])? else {
+                    break;
+                };
+                let fnew = en.miss(target);
+                let kn = (fnew - f) / (xn - x);
+                if kn.is_nan() || kn <= 0.0 {
+                    break;
+                }
+                (x, f, k, e) = (xn, fnew, kn, en);
+            }
+        }
+        Ok(self
+            .speed_root(m, a, w, None)?
+            .map(|e| (e, 2.0 * e.distance / e.z[0].max(1.0))))
+    }
+
+    /// Illinois regula falsi for `miss(x) = 0` on `[lo, hi]` with `f(lo) < 0 < f(hi)`.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn regula_falsi(
+        &mut self,
+        m: Model,
+        lo: f64,
+        flo: f64,
+        hi: f64,
+        fhi: f64,
+        mut eval: impl FnMut(&mut Self, f64) -> R<Option<Eval>>,
+    ) -> R<Option<Eval>> {
+        let target = self.p.target();
+        let eps = self.eps_of(m);
+        let mut b = Bracket::new(lo, flo, hi, fhi);
+        for _ in 0..60 {
+            let x = b.next();
+            let mx = match eval(self, x)? {
+                Some(e) => {
+                    let mx = e.miss(target);
+                    if math::abs(mx) <= eps {
+                        return Ok(Some(e));
+                    }
+                    mx
+                }
+                None => f64::INFINITY,
+            };
+            b.update(x, mx);
+            if b.width() <= 1e-14 * (1.0 + math::abs(b.hi)) {
+                break;
+            }
+        }
+        Ok(None)
+    }
+}
+
+/// A sign-change bracket `[lo, hi]` (values `flo`, `fhi`) for Illinois regula falsi.
+pub(super) struct Bracket {
+    lo: f64,
+    flo: f64,
+    hi: f64,
+    fhi: f64,
+    side: i8,
+}
+
+impl Bracket {
+    pub(super) fn new(lo: f64, flo: f64, hi: f64, fhi: f64) -> Bracket {
+        Bracket {
+            lo,
+            flo,
+            hi,
+            fhi,
+            side: 0,
+        }
+    }
+
+    /// `hi − lo`.
+    pub(super) fn width(&self) -> f64 {
+        self.hi - self.lo
+    }
+
+    /// The false-position point, kept 0.1 % of the span from the ends so an unbalanced
+    /// bracket still shrinks (the midpoint while an end value is infinite).
+    pub(super) fn next(&self) -> f64 {
+        let span = self.hi - self.lo;
+        if self.fhi.is_finite() && self.flo.is_finite() {
+            (self.lo - self.flo * span / (self.fhi - self.flo))
+                .max(self.lo + 1e-3 * span)
+                .min(self.hi - 1e-3 * span)
+        } else {
+            self.lo + 0.5 * span
+        }
+    }
+
+    /// Moves the end whose value has the sign of `f` to `x`; when the same end moves twice in
+    /// a row, halves the other end's value (the Illinois modification).
+    pub(super) fn update(&mut self, x: f64, f: f64) {
+        if (f < 0.0) == (self.flo < 0.0) {
+            self.lo = x;
+            self.flo = f;
+            if self.side == -1 {
+                self.fhi *= 0.5;
+            }
+            self.side = -1;
+        } else {
+            self.hi = x;
+            self.fhi = f;
+            if self.side == 1 {
+                self.flo *= 0.5;
+            }
+            self.side = 1;
+        }
+    }
+}

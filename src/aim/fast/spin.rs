@@ -1,0 +1,273 @@
+//! The outer search over spin: the frontier time minimised from its one-sided slopes, with
+//! zero spin as a breakpoint and kinks solved on their switching functions.
+
+use super::roots::Bracket;
+use super::{
+    Fast, Free, Kind, LowRoot, Model, Point, CACHE, COARSE_EPS, DW, NET_EPS, OUTER_ITERS, R,
+    SPIN_TOL, TIME_TOL,
+};
+use crate::aim::{Eval, Range, ShotProblem};
+use crate::math;
+
+impl<P: ShotProblem> Fast<'_, P> {
+    /// The coarse-model minimiser of the frontier time over spin.
+    ///
+    /// Zero spin is a breakpoint: the spin-dependent drag grows like `|ω|` near zero, so the
+    /// frontier time has a kink there; each side is searched on its own.
+    pub(super) fn search(&mut self) -> R<Option<Point>> {
+        let wb = self.bounds()[2];
+        if wb.width() == 0.0 {
+            self.iterations += 1;
+            return self.frontier(Model::Coarse, wb.min);
+        }
+        let mut best: Option<Point> = None;
+        if wb.min < 0.0 && wb.max > 0.0 {
+            self.search_piece(Range::new(0.0, wb.max), &mut best)?;
+            self.search_piece(Range::new(wb.min, 0.0), &mut best)?;
+        } else {
+            self.search_piece(wb, &mut best)?;
+        }
+        Ok(best)
+    }
+
+    /// Minimises the frontier time over spins in `piece`, recording the best point.
+    ///
+    /// `T` is taken to be unimodal over a piece (the optimality tests check this against a
+    /// brute-force search), so an end whose slope points out of the piece is its minimum,
+    /// and the end at zero spin, shared by both pieces, is looked at first.
+    pub(super) fn search_piece(&mut self, piece: Range, best: &mut Option<Point>) -> R<()> {
+        let zero_first = piece.max == 0.0;
+        let first = if zero_first { piece.max } else { piece.min };
+        let second = if zero_first { piece.min } else { piece.max };
+        let p1 = self.sloped(first, piece, best)?;
+        let outwards = |p: &Point, at_max: bool| if at_max { p.slope < 0.0 } else { p.slope > 0.0 };
+        if let Some(p) = &p1 {
+            if outwards(p, zero_first) {
+                return Ok(());
+            }
+        }
+        let p2 = self.sloped(second, piece, best)?;
+        if let Some(p) = &p2 {
+            if outwards(p, !zero_first) {
+                return Ok(());
+            }
+        }
+        let (mut a, mut b) = if zero_first { (p2, p1) } else { (p1, p2) };
+        if a.is_none() || b.is_none() {
+            // Find the feasible part of the piece from a feasible point.
+            let inner = match (a, b) {
+                (Some(p), _) | (_, Some(p)) => Some(p),
+                _ => {
+                    let mut found = None;
+                    for u in [0.5, 0.25, 0.75] {
+                        if let Some(p) = self.sloped(piece.at(u), piece, best)? {
+                            found = Some(p);
+                            break;
+                        }
+                    }
+                    found
+                }
+            };
+            let Some(inner) = inner else {
+                return Ok(());
+            };
+            if a.is_none() {
+                a = self.feasible_edge(piece.min, inner, piece, best)?;
+            }
+            if b.is_none() {
+                b = self.feasible_edge(piece.max, inner, piece, best)?;
+            }
+        }
+        let (Some(mut a), Some(mut b)) = (a, b) else {
+            return Ok(());
+        };
+        if !(a.slope < 0.0 && b.slope > 0.0) {
+            // Slopes point outwards (or T is monotone): the better end, already recorded.
+            return Ok(());
+        }
+        let mut side = 0i8;
+        let (mut ga, mut gb) = (a.slope, b.slope);
+        for _ in 0..OUTER_ITERS {
+            // Stop when the time cannot vary by more than TIME_TOL inside the bracket.
+            if b.w - a.w <= SPIN_TOL || (b.w - a.w) * a.slope.abs().max(b.slope.abs()) < TIME_TOL {
+                break;
+            }
+            self.iterations += 1;
+            if a.kind != b.kind {
+                // The minimum sits on the kink where the limiting constraint changes.
+                return self.kink(&a, &b, best);
+            }
+            let span = b.w - a.w;
+            let w = if ga != gb {
+                a.w - ga * span / (gb - ga)
+            } else {
+                a.w + 0.5 * span
+            }
+            .max(a.w + 0.02 * span)
+            .min(b.w - 0.02 * span);
+            let Some(m) = self.sloped(w, piece, best)? else {
+                break;
+            };
+            if m.slope < 0.0 {
+                a = m;
+                ga = m.slope;
+                if side == -1 {
+                    gb *= 0.5;
+                }
+                side = -1;
+            } else {
+                b = m;
+                gb = m.slope;
+                if side == 1 {
+                    ga *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        Ok(())
+    }
+
+    /// Between an infeasible spin `from` and a feasible point `inner`: bisection for the
+    /// feasible point nearest to `from`.
+    pub(super) fn feasible_edge(
+        &mut self,
+        from: f64,
+        inner: Point,
+        piece: Range,
+        best: &mut Option<Point>,
+    ) -> R<Option<Point>> {
+        let (mut bad, mut good) = (from, inner);
+        for _ in 0..8 {
+            let w = 0.5 * (bad + good.w);
+            match self.sloped(w, piece, best)? {
+                Some(p) => good = p,
+                None => bad = w,
+            }
+        }
+        Ok(Some(good))
+    }
+
+    /// Frontier point at `w` with its slope on the side inside `piece`; records the best.
+    pub(super) fn sloped(
+        &mut self,
+        w: f64,
+        piece: Range,
+        best: &mut Option<Point>,
+    ) -> R<Option<Point>> {
+        let step = if w + DW <= piece.max { DW } else { -DW };
+        if let Some(&(_, _, p)) = self.cache.iter().find(|c| c.0 == w && c.1 == step) {
+            return Ok(p);
+        }
+        let p = self.sloped_uncached(w, step, best)?;
+        if self.cache.len() < CACHE {
+            self.cache.push((w, step, p));
+        }
+        Ok(p)
+    }
+
+    pub(super) fn sloped_uncached(
+        &mut self,
+        w: f64,
+        step: f64,
+        best: &mut Option<Point>,
+    ) -> R<Option<Point>> {
+        let cached = self.cache.iter().find(|c| c.0 == w).and_then(|c| c.2);
+        let mut p = match cached {
+            Some(p) => p,
+            None => match self.frontier(Model::Coarse, w)? {
+                Some(p) => p,
+                None => return Ok(None),
+            },
+        };
+        self.warm = Some((p.e.z[0], p.e.z[1]));
+        self.warm_kind = Some((p.e.z[0], p.e.z[1], p.kind, w));
+        let q = self.frontier(Model::Coarse, w + step)?;
+        self.warm = Some((p.e.z[0], p.e.z[1]));
+        p.slope = match q {
+            Some(q) => {
+                if best.is_none_or(|b| q.e.time < b.e.time) {
+                    *best = Some(q);
+                }
+                (q.e.time - p.e.time) / step
+            }
+            // The neighbour is infeasible: treat the slope as pointing away from it.
+            None => -step,
+        };
+        if best.is_none_or(|b| p.e.time < b.e.time) {
+            *best = Some(p);
+        }
+        Ok(Some(p))
+    }
+
+    /// The frontier on the kink between `a` and `b` (different kinds): regula falsi in spin
+    /// on the switching function, whose zero is where both limiting constraints hold.
+    pub(super) fn kink(&mut self, a: &Point, b: &Point, best: &mut Option<Point>) -> R<()> {
+        use Kind::*;
+        let [vb, ab, _] = self.bounds();
+        let (kind, free) = match (a.kind, b.kind) {
+            (SpeedMax, AlphaMin) | (AlphaMin, SpeedMax) => (SpeedMax, Free::Spin),
+            (SpeedMax, Net) | (Net, SpeedMax) => (SpeedMax, Free::AlphaSpin),
+            _ => (AlphaMin, Free::SpeedSpin),
+        };
+        let pair = (a.kind, b.kind);
+        // Switching value at w (sign: which side) and the frontier-candidate shot there.
+        let switch = |s: &mut Self, w: f64, guess: f64| -> R<Option<(f64, Eval)>> {
+            Ok(match pair {
+                (SpeedMax, AlphaMin) | (AlphaMin, SpeedMax) => s
+                    .eval(Model::Coarse, [vb.max, ab.min, w])?
+                    .map(|e| (-e.miss(s.p.target()), e)),
+                (SpeedMax, Net) | (Net, SpeedMax) => {
+                    match s.low_root(Model::Coarse, vb.max, w, guess)? {
+                        LowRoot::Root(e) => e.clearance.map(|c| (c - NET_EPS, e)),
+                        _ => None,
+                    }
+                }
+                _ => s
+                    .speed_root(Model::Coarse, ab.min, w, Some(guess))?
+                    .and_then(|e| e.clearance.map(|c| (c - NET_EPS, e))),
+            })
+        };
+        let mut ends = [(a.w, a.e.z[1]), (b.w, b.e.z[1])];
+        if kind == AlphaMin {
+            ends = [(a.w, a.e.z[0]), (b.w, b.e.z[0])];
+        }
+        let (Some((sa, _)), Some((sb, _))) = (
+            switch(self, ends[0].0, ends[0].1)?,
+            switch(self, ends[1].0, ends[1].1)?,
+        ) else {
+            return Ok(());
+        };
+        if sa * sb > 0.0 {
+            return Ok(());
+        }
+        let mut br = Bracket::new(a.w, sa, b.w, sb);
+        let tol = if free == Free::Spin {
+            COARSE_EPS
+        } else {
+            0.5 * NET_EPS
+        };
+        let mut guess = ends[0].1;
+        for _ in 0..16 {
+            let span = br.width();
+            let w = br.next();
+            let Some((sw, e)) = switch(self, w, guess)? else {
+                return Ok(());
+            };
+            guess = if kind == AlphaMin { e.z[0] } else { e.z[1] };
+            if math::abs(sw) <= tol || span < 1e-9 {
+                if e.clears() && best.is_none_or(|b| e.time < b.e.time) {
+                    *best = Some(Point {
+                        w,
+                        e,
+                        kind,
+                        slope: f64::NAN,
+                        free,
+                    });
+                }
+                return Ok(());
+            }
+            br.update(w, sw);
+        }
+        Ok(())
+    }
+}
