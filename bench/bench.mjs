@@ -57,7 +57,7 @@ function prediction() {
   for (let i = 0; i < reps; i++) jsPoints = predictPath(state.position, state.velocity, state.spin).length / 3;
   const jsUs = ((now() - t0) * 1000) / reps;
   sim.free();
-  return { wasm_us_per_path: wasmUs, js_us_per_path: jsUs, js_over_wasm: jsUs / wasmUs, wasm_points: wasmPoints, js_points: jsPoints };
+  return { wasm_us_per_path: wasmUs, js_us_per_path: jsUs, wasm_over_js: wasmUs / jsUs, js_over_wasm: jsUs / wasmUs, wasm_points: wasmPoints, js_points: jsPoints };
 }
 
 // --- aim per method -------------------------------------------------------------------------
@@ -90,6 +90,7 @@ console.log("step cost (one 1/60 s frame = 2 internal steps, render buffer and e
 console.table(steps);
 console.log("path prediction to the first bounce (Heun, 1/120 s)");
 console.table([predict]);
+console.log(`path prediction wasm/JS time ratio: ${predict.wasm_over_js.toFixed(2)} (JS takes ${predict.js_over_wasm.toFixed(2)}× as long)`);
 console.log(`aim over ${requests.length} fixed requests (fast: best of 20 runs each; nested, penalty: one run)`);
 console.table(aims);
 console.log(`nested/fast median ratio: ${ratio.toFixed(1)}`);
