@@ -223,12 +223,30 @@ hook.pathPixels = () => {
 };
 
 // --- drawing -----------------------------------------------------------------------------
+/** Sizes `canvas` for the device pixel ratio and fills it; drawing is then in CSS pixels. */
+function clear(canvas, ctx, color) {
+  const size = fit(canvas);
+  ctx.setTransform(size.dpr, 0, 0, size.dpr, 0, 0);
+  ctx.fillStyle = color;
+  ctx.fillRect(0, 0, size.w, size.h);
+  return size;
+}
+
+/** Strokes a polyline through `pts` ([[x, y], …] in CSS pixels). */
+function stroke(ctx, pts, color, width, dash) {
+  ctx.strokeStyle = color;
+  ctx.lineWidth = width;
+  ctx.setLineDash(dash ?? []);
+  ctx.beginPath();
+  pts.forEach(([x, y], i) => (i ? ctx.lineTo(x, y) : ctx.moveTo(x, y)));
+  ctx.stroke();
+  ctx.setLineDash([]);
+  hook.drawnPaths++;
+}
+
 function drawCourt() {
-  const { w, h, dpr } = fit(top);
   const ctx = topCtx;
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.fillStyle = "#1d5a3a";
-  ctx.fillRect(0, 0, w, h);
+  clear(top, ctx, "#1d5a3a");
   const [x0, y0] = courtToTop(DOUBLES, -HALF);
   const [x1, y1] = courtToTop(-DOUBLES, HALF);
   ctx.fillStyle = "#2f6fa8";
@@ -251,18 +269,11 @@ function drawCourt() {
   line(-6.399, 0, 6.399, 0);
 }
 
-function polylineTop(ctx, pts, color, width, dash) {
-  ctx.strokeStyle = color;
-  ctx.lineWidth = width;
-  ctx.setLineDash(dash ?? []);
-  ctx.beginPath();
-  for (let i = 0; i < pts.length; i += 3) {
-    const [x, y] = courtToTop(pts[i], pts[i + 2]);
-    i === 0 ? ctx.moveTo(x, y) : ctx.lineTo(x, y);
-  }
-  ctx.stroke();
-  ctx.setLineDash([]);
-  hook.drawnPaths++;
+/** A flat [x, y, z, …] path seen from above. */
+function topPoints(path) {
+  const out = [];
+  for (let i = 0; i < path.length; i += 3) out.push(courtToTop(path[i], path[i + 2]));
+  return out;
 }
 
 /** Side view geometry for the current shot: distance along the shot vs height. */
@@ -290,11 +301,8 @@ function sidePoints(path) {
 }
 
 function drawSide() {
-  const { w, h, dpr } = fit(side);
   const ctx = sideCtx;
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.fillStyle = "#18222e";
-  ctx.fillRect(0, 0, w, h);
+  const { w, h } = clear(side, ctx, "#18222e");
   const f = sideFrame();
   ctx.strokeStyle = "#3fb950";
   ctx.lineWidth = 2;
@@ -313,16 +321,7 @@ function drawSide() {
   ctx.moveTo(nx, h - 8);
   ctx.lineTo(nx, h - 8 - netHeight(xNet) * f.sy);
   ctx.stroke();
-  const line = (pts, color, width, dash) => {
-    ctx.strokeStyle = color;
-    ctx.lineWidth = width;
-    ctx.setLineDash(dash ?? []);
-    ctx.beginPath();
-    pts.forEach(([x, y], i) => (i ? ctx.lineTo(x, y) : ctx.moveTo(x, y)));
-    ctx.stroke();
-    ctx.setLineDash([]);
-    hook.drawnPaths++;
-  };
+  const line = (pts, color, width, dash) => stroke(ctx, pts, color, width, dash);
   if (overlay) {
     line(sidePoints(overlay.reference), COLORS.reference, 1, [4, 3]);
     for (const m of overlay.methods) line(sidePoints(m.points), COLORS[m.integrator], 1.5);
@@ -342,8 +341,8 @@ function draw() {
     ctx.beginPath();
     ctx.arc(tx, ty, 7, 0, 2 * Math.PI);
     ctx.stroke();
-    polylineTop(ctx, shot.path, "#f2cc60", 2, [6, 4]);
-    if (shot.trail.length > 1) polylineTop(ctx, shot.trail.flat(), "#ffffff", 2);
+    stroke(ctx, topPoints(shot.path), "#f2cc60", 2, [6, 4]);
+    if (shot.trail.length > 1) stroke(ctx, topPoints(shot.trail.flat()), "#ffffff", 2);
     for (const b of shot.bounces) {
       const [x, y] = courtToTop(b.point[0], b.point[2]);
       ctx.fillStyle = b.call === "in" ? "#7ee787" : "#ff7b72";
