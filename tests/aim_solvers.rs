@@ -69,9 +69,6 @@ impl ShotProblem for Vacuum {
     fn flights(&self) -> u32 {
         self.flights
     }
-    fn remaining(&self) -> u32 {
-        self.cap - self.flights
-    }
 }
 
 fn problem_a() -> Vacuum {

@@ -107,8 +107,6 @@ pub trait ShotProblem {
     }
     /// Flights integrated so far.
     fn flights(&self) -> u32;
-    /// Flights still allowed.
-    fn remaining(&self) -> u32;
 }
 
 /// The real problem: flights with the simulation's own integrator and step, in the vertical
@@ -243,10 +241,6 @@ impl ShotProblem for FlightProblem {
 
     fn flights(&self) -> u32 {
         self.flights
-    }
-
-    fn remaining(&self) -> u32 {
-        self.max_flights.saturating_sub(self.flights)
     }
 }
 
