@@ -35,10 +35,10 @@ function launches(seed) {
 }
 
 // --- the peer computes what spinshot computes ----------------------------------------------
-function checkPeer() {
+function checkPeer(config = undefined, peerArgs = []) {
   const next = launches(3);
-  const sim = new Simulation();
-  const peer = new PeerSimulation(100);
+  const sim = new Simulation(config);
+  const peer = new PeerSimulation(100, ...peerArgs);
   const ids = [];
   for (let i = 0; i < 100; i++) {
     const l = next();
@@ -58,69 +58,66 @@ function checkPeer() {
     mine.forEach((x, k) => (worst = Math.max(worst, Math.abs(x - theirs[k]))));
   });
   sim.free();
-  if (!(worst < 1e-9)) throw new Error(`the peer differs from spinshot by ${worst} (states after 30 steps)`);
+  if (!(worst < 1e-9)) throw new Error(`the peer differs from spinshot by ${worst} (states after 0.25 s)`);
   return worst;
 }
 
 // --- per-frame cost at N balls in flight --------------------------------------------------
 /**
  * One 60 Hz frame = step(1/60) + the render buffer, balls relaunched at their first contact
- * outside the timed part (or, with `churn`, 2 % of the balls relaunched inside it).
+ * outside the timed part. With the default 1/30 s step every other frame takes the step, so
+ * the figure is the mean frame (the cost of a second of play divided by 60); the frames that
+ * take a step are reported too.
  */
-function frames(n, { churn = 0, frames: count = 120, config } = {}) {
+function frames(n, { frames: count = 120, config, peerArgs = [] } = {}) {
   const next = launches(11 + n);
   const sim = new Simulation(config);
-  const peer = new PeerSimulation(n);
+  const peer = new PeerSimulation(n, ...peerArgs);
   for (let i = 0; i < n; i++) {
     const l = next();
     sim.launch(l);
     peer.launch(l.position, l.velocity, l.spin);
   }
-  const ids = Array.from(sim.ids());
   const relaunchLanded = () => {
     for (const e of sim.eventsBuffer().length ? sim.events() : []) {
       if (e.type === "bounce" || e.type === "outOfPlay" || e.type === "netHit") {
-        if (!sim.relaunch(e.ball, next())) ids[ids.indexOf(e.ball)] = sim.launch(next());
+        if (!sim.relaunch(e.ball, next())) sim.launch(next());
       }
     }
     for (let i = 0; i < peer.n; i++) if (peer.contact[i]) peer.set(i, ...Object.values(next()));
   };
-  const tSim = [], tPeer = [];
-  const k = Math.floor(n * churn);
-  let cursor = 0;
+  const tSim = [], tPeer = [], tSimStep = [];
   for (let f = 0; f < count; f++) {
     let t0 = now();
-    for (let j = 0; j < k; j++) {
-      const slot = (cursor + j) % ids.length;
-      sim.remove(ids[slot]);
-      ids[slot] = sim.launch(next());
-    }
-    sim.step(1 / 60);
+    const steps = sim.step(1 / 60);
     sim.renderBuffer();
-    tSim.push(now() - t0);
+    const t = now() - t0;
+    tSim.push(t);
+    if (steps > 0) tSimStep.push(t);
     t0 = now();
-    for (let j = 0; j < k; j++) peer.set((cursor + j) % n, ...Object.values(next()));
     peer.step(1 / 60);
     peer.renderBuffer();
     tPeer.push(now() - t0);
-    cursor += k;
     relaunchLanded();
   }
   sim.free();
   const mean = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
-  return { sim: median(tSim), peer: median(tPeer), simMean: mean(tSim) };
+  return { sim: mean(tSim), peer: mean(tPeer), simStepFrame: median(tSimStep) };
 }
 
-function frameTable(n) {
+/** Medians over three rounds of `frames` (`config` and the peer's matching arguments). */
+function frameTable(n, config = undefined, peerArgs = [], stepsPerFrame = 0.5) {
   const rounds = [];
-  for (let r = 0; r < ROUNDS; r++) rounds.push(frames(n));
+  for (let r = 0; r < ROUNDS; r++) rounds.push(frames(n, { config, peerArgs }));
   const sim = median(rounds.map((x) => x.sim)), peer = median(rounds.map((x) => x.peer));
   return {
     balls: n,
-    spinshot_frame_ms: sim,
-    peer_frame_ms: peer,
+    config: config ? `${config.integrator}, 1/${Math.round(1 / config.step)} s` : "default (rk4, 1/30 s)",
+    spinshot_mean_frame_ms: sim,
+    spinshot_step_frame_ms: median(rounds.map((x) => x.simStepFrame)),
+    peer_mean_frame_ms: peer,
     peer_over_spinshot: peer / sim,
-    spinshot_ns_per_ball_step: (sim * 1e6) / (2 * n),
+    spinshot_ns_per_ball_step: (sim * 1e6) / (stepsPerFrame * n),
     spread_spinshot_ms: [Math.min(...rounds.map((x) => x.sim)), Math.max(...rounds.map((x) => x.sim))],
   };
 }
@@ -145,15 +142,21 @@ function churnTable(n) {
     }
     cursor += k;
   };
+  // In pairs of frames (one 1/30 s step each), alternating: the relaunches of both frames of
+  // a pair inside the timed part, or outside it.
   const plain = [], churned = [];
-  for (let f = 0; f < 240; f++) {
-    const inside = f % 2 === 0;
-    if (!inside) relaunch();
-    const t0 = now();
-    if (inside) relaunch();
-    sim.step(1 / 60);
-    sim.renderBuffer();
-    (inside ? churned : plain).push(now() - t0);
+  for (let p = 0; p < 120; p++) {
+    const inside = p % 2 === 0;
+    let t = 0;
+    for (let f = 0; f < 2; f++) {
+      if (!inside) relaunch();
+      const t0 = now();
+      if (inside) relaunch();
+      sim.step(1 / 60);
+      sim.renderBuffer();
+      t += now() - t0;
+    }
+    (inside ? churned : plain).push(t / 2);
   }
   sim.free();
   const base = median(plain), with_ = median(churned);
@@ -257,18 +260,11 @@ const curving = (r, i) => ({
   ...(i % 2 ? { config: { wind: [5, 0, 0] } } : {}),
 });
 
-const peerDifference = checkPeer();
+const peerDifference = Math.max(checkPeer(), checkPeer({ integrator: "heun", step: 1 / 120 }, [1 / 120, "heun"]));
 for (let i = 0; i < 3; i++) frames(1000, { frames: 30 }); // warm up both
-const perFrame = [100, 10000].map(frameTable);
-// The cheapest configuration that still lands within 1 mm of the reference: RK4 at 1/30 s
-// (one step every other frame; a launch then starts up to 1/30 s late). Spinshot alone. Half
-// the frames take no step, so a median frame would be a frame without physics: the figure is
-// the mean frame (the cost per second of play divided by 60).
-const rk4 = (() => {
-  const r = [];
-  for (let k = 0; k < ROUNDS; k++) r.push(frames(10000, { config: { integrator: "rk4", step: 1 / 30 } }).simMean);
-  return { balls: 10000, config: "rk4, 1/30 s", spinshot_mean_frame_ms: median(r) };
-})();
+const perFrame = [frameTable(100), frameTable(10000)];
+// The paper's configuration (Heun at 1/120 s, the default before RK4 at 1/30 s), both engines.
+const heun = frameTable(10000, { integrator: "heun", step: 1 / 120 }, [1 / 120, "heun"], 2);
 const churn = churnTable(10000);
 const events = eventsCost(10000);
 const predict = prediction();
@@ -309,11 +305,11 @@ const oddsAdded = aims[5].aim_median_ms / aims[0].aim_median_ms - 1;
 const machine = { node: process.version, cpu: os.cpus()[0]?.model ?? "?", cpus: os.cpus().length, platform: `${os.platform()} ${os.arch()}` };
 
 console.log(`\nwasm under Node ${machine.node} on ${machine.cpus} × ${machine.cpu}`);
-console.log(`peer check: 100 balls after 30 steps, positions (m) and velocities (m/s) within ${peerDifference.toExponential(2)} of spinshot's`);
-console.log("one 60 Hz frame (step(1/60) = 2 Heun steps at 1/120 s, plus the render buffer), medians of 3 rounds:");
+console.log(`peer check: 100 balls after 0.25 s (RK4 at 1/30 s and Heun at 1/120 s), positions (m) and velocities (m/s) within ${peerDifference.toExponential(2)} of spinshot's`);
+console.log("one 60 Hz frame (step(1/60): one RK4 step at 1/30 s every other frame; plus the render buffer), mean frame, medians of 3 rounds:");
 console.table(perFrame);
-console.log("the same frame with RK4 at 1/30 s (spinshot only):");
-console.table([rk4]);
+console.log("the same frame in the paper's configuration (two Heun steps at 1/120 s a frame):");
+console.table([heun]);
 console.log("relaunching 2 % of 10 000 balls per frame (remove + launch, inside the timed frame):");
 console.table([churn]);
 console.log("events() at 10 000 balls:");
@@ -334,7 +330,7 @@ const results = {
   wasm: {
     peer_check_max_difference_m: peerDifference,
     per_frame: perFrame,
-    per_frame_rk4_30: rk4,
+    per_frame_heun_120: heun,
     relaunch: churn,
     events,
     path_prediction: predict,

@@ -1,6 +1,6 @@
 // The benchmark's peer: the same flight model (gravity, drag with Cross's spin-dependent
 // coefficient, Magnus lift), the same integrator and the same internal step as spinshot's
-// default, written the way a careful JavaScript programmer would: structure of arrays in
+// default (classic RK4 at 1/30 s; Heun for the other configuration the bench times), written the way a careful JavaScript programmer would: structure of arrays in
 // Float64Arrays, scalar locals, no allocation per step, Math.sqrt and Math.pow, a fixed-step
 // accumulator and an interpolated render buffer. Per internal step it also does the event
 // work every game needs — ground contact and net-plane crossing — by sign changes of the
@@ -33,9 +33,10 @@ function accel(vx, vy, vz, wx, wy, wz, surface, a, o) {
 }
 
 export class PeerSimulation {
-  /** `capacity` balls, Heun at `step` s (the package's default: 1/120). */
-  constructor(capacity, step = 1 / 120) {
+  /** `capacity` balls, `integrator` ("rk4" or "heun") at `step` s (the package's default: RK4 at 1/30). */
+  constructor(capacity, step = 1 / 30, integrator = "rk4") {
     this.h = step;
+    this.tick = integrator === "rk4" ? this.tickRk4 : this.tickHeun;
     this.n = 0;
     this.acc = 0;
     const f = () => new Float64Array(capacity);
@@ -47,7 +48,7 @@ export class PeerSimulation {
     this.contact = new Uint8Array(capacity);
     this.crossed = new Uint8Array(capacity);
     this.render = new Float32Array(capacity * 6);
-    this.a = new Float64Array(6);
+    this.a = new Float64Array(12);
   }
 
   /** Adds a ball; returns its index. */
@@ -68,7 +69,7 @@ export class PeerSimulation {
   }
 
   /** One Heun step of every ball. */
-  tick() {
+  tickHeun() {
     const { h, a, px, py, pz, vx, vy, vz, wx, wy, wz, surface, qx, qy, qz, contact, crossed } = this;
     const hh = 0.5 * h;
     for (let i = 0; i < this.n; i++) {
@@ -82,6 +83,32 @@ export class PeerSimulation {
       const ny = y + (uy + ey) * hh, nz = z + (uz + ez) * hh;
       px[i] = x + (ux + ex) * hh; py[i] = ny; pz[i] = nz;
       vx[i] = ux + (a[0] + a[3]) * hh; vy[i] = uy + (a[1] + a[4]) * hh; vz[i] = uz + (a[2] + a[5]) * hh;
+      if (ny <= R && y > R) contact[i] = 1;
+      if ((z < 0) !== (nz < 0)) crossed[i] = 1;
+    }
+  }
+
+  /** One classic RK4 step of every ball. */
+  tickRk4() {
+    const { h, a, px, py, pz, vx, vy, vz, wx, wy, wz, surface, qx, qy, qz, contact, crossed } = this;
+    const hh = 0.5 * h, h6 = h / 6;
+    for (let i = 0; i < this.n; i++) {
+      const x = px[i], y = py[i], z = pz[i];
+      const ux = vx[i], uy = vy[i], uz = vz[i];
+      const sx = wx[i], sy = wy[i], sz = wz[i], sf = surface[i];
+      accel(ux, uy, uz, sx, sy, sz, sf, a, 0);
+      const bx = ux + a[0] * hh, by = uy + a[1] * hh, bz = uz + a[2] * hh;
+      accel(bx, by, bz, sx, sy, sz, sf, a, 3);
+      const cx = ux + a[3] * hh, cy = uy + a[4] * hh, cz = uz + a[5] * hh;
+      accel(cx, cy, cz, sx, sy, sz, sf, a, 6);
+      const dx = ux + a[6] * h, dy = uy + a[7] * h, dz = uz + a[8] * h;
+      accel(dx, dy, dz, sx, sy, sz, sf, a, 9);
+      qx[i] = x; qy[i] = y; qz[i] = z;
+      const ny = y + (uy + (by + cy) * 2 + dy) * h6, nz = z + (uz + (bz + cz) * 2 + dz) * h6;
+      px[i] = x + (ux + (bx + cx) * 2 + dx) * h6; py[i] = ny; pz[i] = nz;
+      vx[i] = ux + (a[0] + (a[3] + a[6]) * 2 + a[9]) * h6;
+      vy[i] = uy + (a[1] + (a[4] + a[7]) * 2 + a[10]) * h6;
+      vz[i] = uz + (a[2] + (a[5] + a[8]) * 2 + a[11]) * h6;
       if (ny <= R && y > R) contact[i] = 1;
       if ((z < 0) !== (nz < 0)) crossed[i] = 1;
     }
@@ -114,24 +141,32 @@ export class PeerSimulation {
 }
 
 /**
- * The best plain-JS path prediction of one ball to its first contact: scalar locals and a
- * preallocated output (flat [x, y, z, …]); returns the number of points written.
+ * The best plain-JS path prediction of one ball to its first contact, RK4 at `h` s: scalar
+ * locals and a preallocated output (flat [x, y, z, …]); returns the number of points written.
  */
-const scratch = new Float64Array(6);
-export function predictPath(p, v, w, out, h = 1 / 120, maxSteps = 3600) {
+const scratch = new Float64Array(12);
+export function predictPath(p, v, w, out, h = 1 / 30, maxSteps = 900) {
   const a = scratch;
   let x = p[0], y = p[1], z = p[2], ux = v[0], uy = v[1], uz = v[2];
   const [sx, sy, sz] = w;
   const sf = Math.sqrt(sx * sx + sy * sy + sz * sz) * R;
-  const hh = 0.5 * h;
+  const hh = 0.5 * h, h6 = h / 6;
   let k = 0;
   out[k++] = x; out[k++] = y; out[k++] = z;
   for (let i = 0; i < maxSteps && y > R; i++) {
     accel(ux, uy, uz, sx, sy, sz, sf, a, 0);
-    const ex = ux + a[0] * h, ey = uy + a[1] * h, ez = uz + a[2] * h;
-    accel(ex, ey, ez, sx, sy, sz, sf, a, 3);
-    x += (ux + ex) * hh; y += (uy + ey) * hh; z += (uz + ez) * hh;
-    ux += (a[0] + a[3]) * hh; uy += (a[1] + a[4]) * hh; uz += (a[2] + a[5]) * hh;
+    const bx = ux + a[0] * hh, by = uy + a[1] * hh, bz = uz + a[2] * hh;
+    accel(bx, by, bz, sx, sy, sz, sf, a, 3);
+    const cx = ux + a[3] * hh, cy = uy + a[4] * hh, cz = uz + a[5] * hh;
+    accel(cx, cy, cz, sx, sy, sz, sf, a, 6);
+    const dx = ux + a[6] * h, dy = uy + a[7] * h, dz = uz + a[8] * h;
+    accel(dx, dy, dz, sx, sy, sz, sf, a, 9);
+    x += (ux + (bx + cx) * 2 + dx) * h6;
+    y += (uy + (by + cy) * 2 + dy) * h6;
+    z += (uz + (bz + cz) * 2 + dz) * h6;
+    ux += (a[0] + (a[3] + a[6]) * 2 + a[9]) * h6;
+    uy += (a[1] + (a[4] + a[7]) * 2 + a[10]) * h6;
+    uz += (a[2] + (a[5] + a[8]) * 2 + a[11]) * h6;
     out[k++] = x; out[k++] = y; out[k++] = z;
   }
   return k / 3;

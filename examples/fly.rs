@@ -150,36 +150,12 @@ fn run(args: &[String]) -> Result<String, String> {
 /// The ITF drop test: the ball's bottom let go from `h` m above the court (3 m from the net),
 /// no spin; the top of its first bounce (the ball's bottom, m).
 fn drop_test(flight: FlightConfig, surface: Surface, h: f64) -> Result<String, String> {
-    let mut sim = Simulation::new(SimConfig {
+    let config = SimConfig {
         flight,
         surface,
         ..SimConfig::default()
-    })
-    .map_err(|e| e.to_string())?;
-    let r = sim.flight().radius();
-    let start = BallState {
-        pos: DVec3::new(0.0, h + r, 3.0),
-        vel: DVec3::ZERO,
-        spin: DVec3::ZERO,
     };
-    let id = sim
-        .launch(start, LaunchOptions::default())
-        .map_err(|e| e.to_string())?;
-    let (mut bounced, mut apex) = (false, 0.0f64);
-    for _ in 0..sim.flight().step_limit() {
-        sim.tick();
-        bounced |= sim
-            .events()
-            .iter()
-            .any(|e| matches!(e.kind, EventKind::Bounce { .. }));
-        let Some(s) = sim.state(id) else { break };
-        if bounced {
-            apex = apex.max(s.pos.y - r);
-            if s.vel.y < 0.0 {
-                break;
-            }
-        }
-    }
+    let apex = spinshot::sim::drop_test(config, h).map_err(|e| e.to_string())?;
     Ok(format!(
         "{{\"drop\":{h},\"rebound_height\":{}}}",
         cli::json(apex)

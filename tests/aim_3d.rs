@@ -36,11 +36,15 @@ fn digest(reqs: &[AimRequest], cfg: &SimConfig) -> u64 {
 
 spin_test! {
     /// Without sidespin bounds and without a cross wind, hits are those of the planar aim, to
-    /// the bit.
+    /// the bit. (Under Heun at 1/120 s, the default configuration when the digests were
+    /// taken from the planar aim.)
     fn planar_requests_are_unchanged() {
         let reqs = common::aim_requests(if cfg!(target_arch = "wasm32") { 24 } else { 208 }, 41);
-        let still = digest(&reqs, &SimConfig::default());
-        let mut windy = SimConfig::default();
+        let mut base = SimConfig::default();
+        base.flight.integrator = spinshot::flight::Integrator::Heun;
+        base.flight.step = 1.0 / 120.0;
+        let still = digest(&reqs, &base);
+        let mut windy = base;
         windy.flight.physics.wind = spinshot::DVec3::new(0.0, 0.0, 4.0); // along the court: in plane only for shots straight down it
         let straight: Vec<_> = reqs.iter().map(|r| AimRequest { target: (r.contact.x, r.target.1), ..*r }).collect();
         let tail = digest(&straight, &windy);

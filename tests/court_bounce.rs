@@ -102,31 +102,7 @@ spin_test! {
 fn drop_test(ball: Ball) -> f64 {
     let mut config = SimConfig::default();
     config.flight.physics.ball = ball;
-    let mut sim = Simulation::new(config).unwrap();
-    let r = ball.radius;
-    let s = BallState {
-        pos: DVec3::new(0.0, 2.54 + r, 3.0),
-        vel: DVec3::ZERO,
-        spin: DVec3::ZERO,
-    };
-    let id = sim.launch(s, LaunchOptions::default()).unwrap();
-    let mut bounced = false;
-    let mut apex: f64 = 0.0;
-    for _ in 0..400 {
-        sim.tick();
-        bounced |= sim
-            .events()
-            .iter()
-            .any(|e| matches!(e.kind, EventKind::Bounce { .. }));
-        let st = sim.state(id).unwrap();
-        if bounced {
-            apex = apex.max(st.pos.y - r);
-            if st.vel.y < 0.0 {
-                break;
-            }
-        }
-    }
-    apex
+    spinshot::sim::drop_test(config, 2.54).unwrap()
 }
 
 spin_test! {

@@ -101,10 +101,13 @@ fn scheduled_hits(frames: &mut dyn FnMut() -> f64) -> Vec<BallState> {
         })
         .collect();
     let mut seen = Vec::new();
-    // Hits every 50 steps (0.42 s): the first ball is sent back the way it came.
-    let mut next_hit = 50;
+    // Hits every 0.4 s or so (13 steps at 1/30 s): the first ball is sent back the way it
+    // came.
+    let h = sim.flight().step();
+    let every = (0.4 / h).round() as u64;
+    let mut next_hit = every;
     // 3 s, ended on a step of its own so every pattern stops at the same state.
-    let end = 360;
+    let end = (3.0 / h).round() as u64;
     while sim.steps() < end {
         sim.step_until(frames(), next_hit.min(end)).unwrap();
         assert!(sim.steps() <= next_hit.min(end), "stepped past the hold");
@@ -116,7 +119,7 @@ fn scheduled_hits(frames: &mut dyn FnMut() -> f64) -> Vec<BallState> {
                 s.vel = DVec3::new(-s.vel.x, s.vel.y.abs() + 3.0, -s.vel.z);
                 assert!(sim.relaunch(id, s, LaunchOptions::default()).unwrap());
             }
-            next_hit += 50;
+            next_hit += every;
         }
     }
     seen.extend(ids.iter().filter_map(|&id| sim.state(id)));
@@ -134,8 +137,11 @@ spin_test! {
         let c = scheduled_hits(&mut move || rng.range(0.0005, 0.05));
         assert_eq!(a, b);
         assert_eq!(a, c);
-        // A hold keeps the frame: 0.1 s held at step 0, then one step(0) spends it.
-        let mut sim = Simulation::new(SimConfig::default()).unwrap();
+        // A hold keeps the frame: 0.1 s held at step 0, then one step(0) spends it (steps of
+        // 1/120 s here, so the counts are large).
+        let mut config = SimConfig::default();
+        config.flight.step = 1.0 / 120.0;
+        let mut sim = Simulation::new(config).unwrap();
         assert_eq!(sim.step_until(0.1, 0).unwrap(), 0);
         assert_eq!(sim.alpha(), 1.0);
         assert_eq!(sim.step(0.0).unwrap(), 12);
@@ -187,5 +193,6 @@ spin_test! {
 /// then balls rolling after their last bounce instead of leaving play (0xa1fcc3ae907e0f6f);
 /// then the launch angles' sin and cos by our own code (within 2 ulp of libm's)
 /// (0x73b033e5cf7f1fa3); then the restitution falling with impact speed, the hard court's
-/// friction 0.71, and the net cord's deflection.
-const GOLDEN: u64 = 0x24b0b5e81bdf360d;
+/// friction 0.71, and the net cord's deflection (0x24b0b5e81bdf360d); then the default
+/// configuration RK4 at 1/30 s instead of Heun at 1/120 s (the same 480 ticks: 16 s).
+const GOLDEN: u64 = 0x6634809a369e2106;

@@ -12,34 +12,47 @@ const LANDINGS: &str = include_str!("data/landings.csv");
 const CRITERION: &str = include_str!("data/criterion.csv");
 
 spin_test! {
-    /// Default configuration (Heun, 1/120 s): landing point within 1 mm and flight time within
-    /// 0.5 ms of the reference, over 60 serves, groundstrokes, lobs, drop shots and sidespin
-    /// shots.
+    /// Default configuration (RK4, 1/30 s) and the paper's (Heun, 1/120 s, the default before
+    /// it): landing point within 1 mm and flight time within 0.5 ms of the reference, over 60
+    /// serves, groundstrokes, lobs, drop shots and sidespin shots.
     fn default_config_matches_reference_landings() {
-        let (h, rows) = common::csv(LANDINGS);
-        assert!(rows.len() >= 50);
-        let flight = FlightConfig::default().build().unwrap();
-        let (mut worst_d, mut worst_t) = (0.0f64, 0.0f64);
-        for row in &rows {
-            let g = |n: &str| row[common::col(&h, n)];
-            let launch = common::launch_of(&h, row);
-            let l = flight
-                .fly_to_ground(&launch.state(flight.radius()).unwrap())
-                .unwrap()
-                .expect("lands");
-            let d = ((l.point.x - g("land_x")).powi(2) + (l.point.z - g("land_z")).powi(2)).sqrt();
-            worst_d = worst_d.max(d);
-            worst_t = worst_t.max((l.time - g("time")).abs());
-            let net_ref = g("net_y");
-            match l.net {
-                Some(n) => assert!((n.point.y - net_ref).abs() < 1e-3, "net height {} vs {}", n.point.y, net_ref),
-                None => assert!(net_ref.is_nan()),
-            }
+        let paper = FlightConfig { integrator: Integrator::Heun, step: 1.0 / 120.0, ..FlightConfig::default() };
+        for config in [FlightConfig::default(), paper] {
+            landings_match(config);
         }
-        eprintln!("reference landings: worst distance {worst_d:.3e} m, worst time {worst_t:.3e} s");
-        assert!(worst_d < 1e-3, "worst landing error {worst_d} m");
-        assert!(worst_t < 5e-4, "worst time error {worst_t} s");
     }
+}
+
+/// The landings of `config` against the reference: within 1 mm and 0.5 ms.
+fn landings_match(config: FlightConfig) {
+    let (h, rows) = common::csv(LANDINGS);
+    assert!(rows.len() >= 50);
+    let flight = config.build().unwrap();
+    let (mut worst_d, mut worst_t) = (0.0f64, 0.0f64);
+    for row in &rows {
+        let g = |n: &str| row[common::col(&h, n)];
+        let launch = common::launch_of(&h, row);
+        let l = flight
+            .fly_to_ground(&launch.state(flight.radius()).unwrap())
+            .unwrap()
+            .expect("lands");
+        let d = ((l.point.x - g("land_x")).powi(2) + (l.point.z - g("land_z")).powi(2)).sqrt();
+        worst_d = worst_d.max(d);
+        worst_t = worst_t.max((l.time - g("time")).abs());
+        let net_ref = g("net_y");
+        match l.net {
+            Some(n) => assert!(
+                (n.point.y - net_ref).abs() < 1e-3,
+                "net height {} vs {}",
+                n.point.y,
+                net_ref
+            ),
+            None => assert!(net_ref.is_nan()),
+        }
+    }
+    eprintln!("reference landings ({:?}, {} s): worst distance {worst_d:.3e} m, worst time {worst_t:.3e} s", config.integrator, config.step);
+    assert!(worst_d < 1e-3, "worst landing error {worst_d} m");
+    assert!(worst_t < 5e-4, "worst time error {worst_t} s");
 }
 
 /// Worst per-coordinate deviation (m) of `integrator` at dt = 1/30 s from the reference

@@ -486,10 +486,11 @@ impl ShotProblem for FlightProblem {
     }
 }
 
-/// Step of the coarse search model: classic RK4 at 1/10 s, a sixth of the force evaluations
-/// of Heun at 1/120 s (40 against 240 per simulated second). Its landings differ from the
-/// default exact model's by 0.07–0.41 mm over five typical shots (`examples/fly` with
-/// `--integrator rk4 --dt 0.1`): close enough to search on, and the polish removes it.
+/// Step of the coarse search model: classic RK4 at 1/10 s, a third of the force evaluations
+/// of the default RK4 at 1/30 s and a sixth of Heun at 1/120 s (40 against 120 and 240 per
+/// simulated second). Its landings differ from Heun at 1/120 s by 0.07–0.41 mm over five
+/// typical shots (`examples/fly` with `--integrator rk4 --dt 0.1`): close enough to search
+/// on, and the polish removes it.
 const COARSE_STEP: f64 = 1.0 / 10.0;
 
 /// The search model for `exact`: RK4 at [`COARSE_STEP`], unless `exact` is cheaper.

@@ -75,6 +75,32 @@ impl Segment {
             + self.end.vel * d11
     }
 
+    /// The greatest height of the centre over the step, m: the higher end, or the cubic's
+    /// maximum inside the step (where its vertical velocity changes sign) — the apex of a
+    /// bounce, say, which fixed steps straddle.
+    pub fn highest(&self) -> f64 {
+        let c = self.coeffs(Axis::Y);
+        let at = |t: f64| c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+        let mut best = c[0].max(at(1.0));
+        // p'(θ) = c1 + 2·c2·θ + 3·c3·θ².
+        let (a, b, k) = (3.0 * c[3], 2.0 * c[2], c[1]);
+        let disc = b * b - 4.0 * a * k;
+        let roots = if a == 0.0 {
+            [-k / b, f64::NAN]
+        } else if disc >= 0.0 {
+            let q = crate::math::sqrt(disc);
+            [(-b - q) / (2.0 * a), (-b + q) / (2.0 * a)]
+        } else {
+            [f64::NAN; 2]
+        };
+        for t in roots {
+            if t > 0.0 && t < 1.0 {
+                best = best.max(at(t));
+            }
+        }
+        best
+    }
+
     /// The fraction of the step at which coordinate `axis` first reaches `level` moving in
     /// the direction `end − start`, if the ends lie on opposite sides (the end may touch).
     pub fn crossing(&self, axis: Axis, level: f64) -> Option<f64> {

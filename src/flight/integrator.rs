@@ -13,10 +13,10 @@ pub enum Integrator {
     /// Explicit midpoint (RK2), second order, 2 evaluations.
     Midpoint,
     /// Heun's method (RK2, trapezoidal predictor–corrector), second order, 2 evaluations;
-    /// the paper's choice and the default.
-    #[default]
+    /// the paper's choice.
     Heun,
-    /// Classic Runge–Kutta, fourth order, 4 evaluations.
+    /// Classic Runge–Kutta, fourth order, 4 evaluations; the default (at 1/30 s).
+    #[default]
     Rk4,
 }
 

@@ -18,16 +18,17 @@ pub use state::{BallState, MAX_POSITION, MAX_SPEED, MAX_SPIN};
 use crate::error::{Error, Expected, Result};
 use crate::model::{Forces, Physics};
 
-/// Default internal step: 1/120 s. Heun at this step stays within a fraction of a millimetre
-/// of a high-accuracy reference over a rally shot (see the tests against SciPy).
-pub const DEFAULT_STEP: f64 = 1.0 / 120.0;
+/// Default internal step: 1/30 s. Classic RK4 at this step lands within a few micrometres of
+/// a high-accuracy reference over a rally shot (see the tests against SciPy), closer than the
+/// paper's Heun at 1/120 s for half its force evaluations.
+pub const DEFAULT_STEP: f64 = 1.0 / 30.0;
 
 /// How a flight is integrated.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FlightConfig {
     /// Ball, air and gravity.
     pub physics: Physics,
-    /// The one-step method (default Heun, as in the paper).
+    /// The one-step method (default classic RK4; the paper uses Heun).
     pub integrator: Integrator,
     /// Fixed internal step in s, in `(0, 0.1]` (default [`DEFAULT_STEP`]).
     pub step: f64,
@@ -41,7 +42,7 @@ impl Default for FlightConfig {
     fn default() -> Self {
         FlightConfig {
             physics: Physics::default(),
-            integrator: Integrator::Heun,
+            integrator: Integrator::Rk4,
             step: DEFAULT_STEP,
             max_time: 30.0,
             max_steps: 100_000,
@@ -185,6 +186,59 @@ impl Flight {
             return Err(Error::NonFiniteState { time: t + h });
         }
         Ok(Segment { start: *s, end, h })
+    }
+
+    /// The ends of one step of `h` s from each of four states: bit for bit what four
+    /// [`Integrator::step`]s give, computed together (two SIMD128 vectors on wasm32 built
+    /// with `+simd128`, their instructions interleaved).
+    #[inline]
+    pub fn step_quad(&self, s: [&BallState; 4], h: f64) -> [BallState; 4] {
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        {
+            use crate::model::lanes::{F64x2, F64x4, Pair, V3};
+            let pick = |f: fn(&BallState) -> glam::DVec3| {
+                let [a, b, c, d] = s.map(f);
+                V3 {
+                    x: Pair(F64x2::new(a.x, b.x), F64x2::new(c.x, d.x)),
+                    y: Pair(F64x2::new(a.y, b.y), F64x2::new(c.y, d.y)),
+                    z: Pair(F64x2::new(a.z, b.z), F64x2::new(c.z, d.z)),
+                }
+            };
+            let w = pick(|b| b.spin);
+            let (p, v) = self.config.integrator.step_lanes(
+                &self.forces,
+                pick(|b| b.pos),
+                pick(|b| b.vel),
+                w,
+                self.forces.surface(w),
+                h,
+            );
+            let unpack = |v: V3<F64x4>| {
+                let (x0, x1) = v.x.0.lanes();
+                let (x2, x3) = v.x.1.lanes();
+                let (y0, y1) = v.y.0.lanes();
+                let (y2, y3) = v.y.1.lanes();
+                let (z0, z1) = v.z.0.lanes();
+                let (z2, z3) = v.z.1.lanes();
+                [
+                    glam::DVec3::new(x0, y0, z0),
+                    glam::DVec3::new(x1, y1, z1),
+                    glam::DVec3::new(x2, y2, z2),
+                    glam::DVec3::new(x3, y3, z3),
+                ]
+            };
+            let (ps, vs) = (unpack(p), unpack(v));
+            core::array::from_fn(|k| BallState {
+                pos: ps[k],
+                vel: vs[k],
+                spin: s[k].spin,
+            })
+        }
+        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+        {
+            let i = self.config.integrator;
+            s.map(|b| i.step(&self.forces, b, h))
+        }
     }
 
     /// The ends of one step of `h` s from `a` and from `b`: bit for bit what two

@@ -148,7 +148,7 @@ impl<L: Lane> V3<L> {
 }
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-pub(crate) use simd::F64x2;
+pub(crate) use simd::{F64x2, F64x4, Pair};
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod simd {
@@ -227,7 +227,10 @@ mod simd {
             let biased = v128_or(u64x2_shr(bits, 52), u64x2_splat(TWO52.to_bits()));
             let e = f64x2_sub(biased, f64x2_splat(TWO52 + 1023.0));
             // e = 5k + j: e/5 is exact for multiples of 5, else at least 0.2 from an integer.
-            let k = f64x2_floor(f64x2_div(e, f64x2_splat(5.0)));
+            // e·0.2 rather than e/5 (a multiplication, not a division): the f64 nearest 0.2
+            // is above it, so a multiple of 5 never rounds below its quotient, and other e
+            // stay at least 0.2 − 1e-13 above theirs: the same floor.
+            let k = f64x2_floor(f64x2_mul(e, f64x2_splat(0.2)));
             let j = f64x2_sub(e, f64x2_mul(k, f64x2_splat(5.0)));
             // 2^(−k): the integer 1023 − k into the exponent field.
             let biased_k = f64x2_add(f64x2_sub(f64x2_splat(1023.0), k), f64x2_splat(TWO52));
@@ -250,6 +253,74 @@ mod simd {
             w: super::V3<F64x2>,
             surface: F64x2,
         ) -> super::V3<F64x2> {
+            f.accel_lanes(v, w, surface)
+        }
+    }
+
+    /// Two lane vectors, every operation applied to both in turn: the halves' instructions
+    /// interleave, so the long dependency chains of the force law (two square roots, three
+    /// divisions, the power) of one half overlap the other's. The same lane-wise operations
+    /// as `L`, hence the same bits. `Pair<F64x2>` holds four balls.
+    #[derive(Clone, Copy, Debug)]
+    pub(crate) struct Pair<L>(pub L, pub L);
+
+    /// Four balls in two SIMD128 vectors.
+    pub(crate) type F64x4 = Pair<F64x2>;
+
+    impl<L: Lane> Add for Pair<L> {
+        type Output = Pair<L>;
+        #[inline(always)]
+        fn add(self, o: Pair<L>) -> Pair<L> {
+            Pair(self.0 + o.0, self.1 + o.1)
+        }
+    }
+    impl<L: Lane> Sub for Pair<L> {
+        type Output = Pair<L>;
+        #[inline(always)]
+        fn sub(self, o: Pair<L>) -> Pair<L> {
+            Pair(self.0 - o.0, self.1 - o.1)
+        }
+    }
+    impl<L: Lane> Mul for Pair<L> {
+        type Output = Pair<L>;
+        #[inline(always)]
+        fn mul(self, o: Pair<L>) -> Pair<L> {
+            Pair(self.0 * o.0, self.1 * o.1)
+        }
+    }
+
+    impl<L: Lane> Lane for Pair<L> {
+        #[inline(always)]
+        fn splat(x: f64) -> Pair<L> {
+            Pair(L::splat(x), L::splat(x))
+        }
+        #[inline(always)]
+        fn div(self, d: Pair<L>) -> Pair<L> {
+            Pair(self.0.div(d.0), self.1.div(d.1))
+        }
+        #[inline(always)]
+        fn sqrt(self) -> Pair<L> {
+            Pair(self.0.sqrt(), self.1.sqrt())
+        }
+        #[inline(always)]
+        fn pick_zero(self, zero: Pair<L>, other: Pair<L>) -> Pair<L> {
+            Pair(
+                self.0.pick_zero(zero.0, other.0),
+                self.1.pick_zero(zero.1, other.1),
+            )
+        }
+        #[inline(always)]
+        fn split_fifth(self) -> (Pair<L>, Pair<L>) {
+            let ((m0, s0), (m1, s1)) = (self.0.split_fifth(), self.1.split_fifth());
+            (Pair(m0, m1), Pair(s0, s1))
+        }
+        #[inline(never)]
+        fn accel(
+            f: &crate::model::Forces,
+            v: super::V3<Pair<L>>,
+            w: super::V3<Pair<L>>,
+            surface: Pair<L>,
+        ) -> super::V3<Pair<L>> {
             f.accel_lanes(v, w, surface)
         }
     }

@@ -136,9 +136,10 @@ pub struct Intercept {
     pub slack: f64,
 }
 
-/// Samples per piece of the path (a piece is at most one internal step): the resolution of
-/// the search, a quarter step (2.1 ms at the default 1/120 s).
-pub const SAMPLES: usize = 4;
+/// The resolution of the search, s: each piece of the path (at most one internal step) is
+/// sampled at least this finely (2.1 ms; 16 samples per piece at the default 1/30 s step),
+/// whatever the step.
+pub const RESOLUTION: f64 = 1.0 / 480.0;
 
 /// One moment of the path, judged.
 #[derive(Clone, Copy)]
@@ -202,10 +203,10 @@ fn validate(player: &Player, o: &InterceptOptions) -> Result<()> {
 /// A moment is reachable when the ball is on the player's side of the net (it has crossed),
 /// has bounced at most `max_bounces` times (at least once without volleys), its centre is
 /// within the height window, and `|ball − player| − reach ≤ run_speed·(t − now − reaction)`
-/// horizontally. The path is searched at [`SAMPLES`] points per piece; the first reachable
+/// horizontally. The path is sampled every [`RESOLUTION`] s or finer; the first reachable
 /// sample is refined by bisection to the exact earliest moment (1e-9 s), so a reachable spell
-/// shorter than a quarter step can be missed. `Comfortable` takes the reachable sample whose
-/// height is nearest the window's middle (to a quarter step).
+/// shorter than that can be missed. `Comfortable` takes the reachable sample whose height is
+/// nearest the window's middle (to the resolution).
 pub fn intercept(
     path: &[Knot],
     end: PathEnd,
@@ -243,8 +244,10 @@ pub fn intercept(
             continue;
         }
         let mut before = ta;
-        for k in 0..=SAMPLES {
-            let t = ta + (tb - ta) * (k as f64 / SAMPLES as f64);
+        // At most 0.1 s a piece (the largest step): at most 48 parts.
+        let parts = crate::math::ceil((tb - ta) / RESOLUTION).clamp(1.0, 48.0) as usize;
+        for k in 0..=parts {
+            let t = ta + (tb - ta) * (k as f64 / parts as f64);
             let m = moment(path, i, t, player, now);
             match grade(&m) {
                 3 => {

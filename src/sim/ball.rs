@@ -49,6 +49,11 @@ pub(crate) struct Slot {
     /// Rolling on the court (its bounce became too small): centre at one radius, no vertical
     /// velocity, decelerated by rolling resistance, spin that of rolling without slipping.
     pub rolling: bool,
+    /// The first contact (bounce, net, cord) of the last step: the fraction of the step at
+    /// which it happened, in `[0, 1]`, and the centre there. Rendering passes through it, so
+    /// a ball drawn between two step states touches the court at a bounce even when the step
+    /// is long (a straight blend would cut the corner by centimetres at 1/30 s).
+    pub kink: Option<(f64, DVec3)>,
 }
 
 impl Slot {
@@ -64,7 +69,24 @@ impl Slot {
             bounces: 0,
             steps: 0,
             rolling: false,
+            kink: None,
         }
+    }
+
+    /// The state to draw `a ∈ [0, 1]` of the way from the previous step state to the last:
+    /// a blend of the two, its position through the step's first contact if it had one.
+    pub fn blended(&self, a: f64) -> BallState {
+        let mut s = self.prev.lerp(&self.state, a);
+        if let Some((th, p)) = self.kink {
+            s.pos = if a < th {
+                self.prev.pos.lerp(p, a / th)
+            } else if th < 1.0 {
+                p.lerp(self.state.pos, (a - th) / (1.0 - th))
+            } else {
+                p
+            };
+        }
+        s
     }
 
     /// One internal step from simulation time `t0`; pushes this step's events in order.
@@ -78,6 +100,7 @@ impl Slot {
         events: &mut Vec<Event>,
     ) -> Result<bool> {
         self.prev = self.state;
+        self.kink = None;
         let h = flight.step();
         let r = flight.radius();
         let net = &config.net;
@@ -171,6 +194,9 @@ impl Slot {
             };
             let when = at(th);
             elapsed += th * rem;
+            if self.kink.is_none() {
+                self.kink = Some(((elapsed / h).clamp(0.0, 1.0), c.pos));
+            }
             if let Some(mesh) = net_level {
                 let below = c.pos.y < net.height_at(c.pos.x) - rc;
                 if mesh.is_none() && !below {
@@ -359,6 +385,7 @@ impl Slot {
             return None;
         }
         self.prev = self.state;
+        self.kink = None;
         Some(self.finish(end, flight, config, t0 + flight.step(), events))
     }
 

@@ -6,12 +6,14 @@
 //! exact instant and finishes the step from there, so the ball stays on the step grid.
 
 mod ball;
+mod drop;
 mod events;
 mod path;
 mod set;
 mod snapshot;
 
 pub use ball::{BallId, LaunchOptions};
+pub use drop::drop_test;
 pub use events::{Call, Event, EventKind, EventType, OutReason};
 pub use path::{Knot, PathEnd};
 pub use snapshot::VERSION as SNAPSHOT_VERSION;
@@ -272,14 +274,14 @@ impl Simulation {
     /// internal state to the last one, for rendering at frame time.
     pub fn interpolated(&self, id: BallId) -> Option<BallState> {
         let a = self.alpha();
-        self.slot(id).map(|b| b.prev.lerp(&b.state, a))
+        self.slot(id).map(|b| b.blended(a))
     }
 
     /// Calls `f` with each ball's id and interpolated state, in launch order.
     pub fn for_each_interpolated(&self, mut f: impl FnMut(BallId, &BallState)) {
         let a = self.alpha();
         for b in self.balls.slots() {
-            f(b.id, &b.prev.lerp(&b.state, a));
+            f(b.id, &b.blended(a));
         }
     }
 
@@ -344,19 +346,30 @@ impl Simulation {
         dead.clear();
         let slots = self.balls.slots_mut();
         let n = slots.len();
-        // Two balls at a time (one SIMD vector on wasm): their whole-step ends; a ball whose
-        // step holds an event finishes it from there. Balls leaving play are removed after.
+        // Four balls at a time (two SIMD vectors on wasm), then two, then one: their
+        // whole-step ends; a ball whose step holds an event finishes it from there. Balls
+        // leaving play are removed after.
         let mut i = 0;
         while i < n {
-            let (first, second) = if i + 1 < n {
+            let mut ends = [None; 4];
+            let taken = if i + 4 <= n {
+                let s = &slots[i..i + 4];
+                let quad =
+                    flight.step_quad([&s[0].state, &s[1].state, &s[2].state, &s[3].state], h);
+                ends = quad.map(Some);
+                4
+            } else if i + 2 <= n {
                 let (a, b) = flight.step_pair(&slots[i].state, &slots[i + 1].state, h);
-                (a, Some(b))
+                (ends[0], ends[1]) = (Some(a), Some(b));
+                2
             } else {
                 let i_ = flight.config().integrator;
-                (i_.step(flight.forces(), &slots[i].state, h), None)
+                ends[0] = Some(i_.step(flight.forces(), &slots[i].state, h));
+                1
             };
-            for (k, end) in [(i, Some(first)), (i + 1, second)] {
+            for (j, end) in ends.into_iter().take(taken).enumerate() {
                 let Some(end) = end else { continue };
+                let k = i + j;
                 let b = &mut slots[k];
                 let alive = match b.step_without_events(end, flight, config, t0, events) {
                     Some(alive) => alive,
@@ -366,7 +379,7 @@ impl Simulation {
                     dead.push(k);
                 }
             }
-            i += 2;
+            i += taken;
         }
         self.balls.remove_positions(dead);
         self.steps += 1;

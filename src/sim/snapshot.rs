@@ -4,8 +4,9 @@
 //! Layout (little-endian): the magic `SPSN`, a format version (`u16`), a reserved `u16`, the
 //! payload's length in bytes (`u32`), the payload, then an FNV-1a 64-bit checksum of
 //! everything before it. The payload is a sequence of `f64`s: the configuration (32), the step count, the accumulator, the counts of keys, free keys and balls, the
-//! id slab (generation and position of each key), the free keys, then 23 per ball (id,
-//! previous and current state, line-call region, bounces, steps, rolling). Events are not part of it:
+//! id slab (generation and position of each key), the free keys, then 27 per ball (id,
+//! previous and current state, line-call region, bounces, steps, rolling, and the last
+//! step's first contact for rendering: its fraction of the step, −1 if none, and centre). Events are not part of it:
 //! a restored simulation reports no events until its next step.
 
 use super::ball::Slot;
@@ -20,7 +21,7 @@ use glam::DVec3;
 
 const MAGIC: [u8; 4] = *b"SPSN";
 /// The snapshot format this build writes and reads.
-pub const VERSION: u16 = 4;
+pub const VERSION: u16 = 5;
 const HEADER: usize = 12;
 const CHECKSUM: usize = 8;
 
@@ -42,8 +43,8 @@ const CONFIG: usize = 32;
 /// Numbers of the flight configuration at the start of it.
 const FLIGHT: usize = 14;
 /// Numbers per ball: id, previous state (9), state (9), region code, bounces, steps,
-/// rolling (0/1).
-const BALL: usize = 23;
+/// rolling (0/1), the last step's first contact (fraction or −1, centre x, y, z).
+const BALL: usize = 27;
 /// Numbers after the configuration: steps, accumulator, key count, free-key count, ball
 /// count.
 const CLOCK: usize = 5;
@@ -68,6 +69,18 @@ fn state_at(r: &[f64]) -> Result<BallState> {
 }
 
 /// A whole number in `[0, max]` from its exact `f64`.
+/// The last step's first contact from its four numbers (a fraction of −1: none).
+fn kink_at(r: &[f64]) -> Result<Option<(f64, DVec3)>> {
+    if r[0] == -1.0 {
+        return Ok(None);
+    }
+    let p = DVec3::new(r[1], r[2], r[3]);
+    if !(0.0..=1.0).contains(&r[0]) || !p.is_finite() {
+        return Err(bad("a contact is out of range"));
+    }
+    Ok(Some((r[0], p)))
+}
+
 fn whole(x: f64, max: f64) -> Result<u64> {
     if x >= 0.0 && x <= max && x == crate::math::trunc(x) {
         Ok(x as u64)
@@ -129,6 +142,8 @@ impl Simulation {
                 b.steps as f64,
                 b.rolling as u32 as f64,
             ]);
+            let (th, p) = b.kink.unwrap_or((-1.0, DVec3::ZERO));
+            v.extend_from_slice(&[th, p.x, p.y, p.z]);
         }
         let mut out = Vec::with_capacity(HEADER + 8 * v.len() + CHECKSUM);
         out.extend_from_slice(&MAGIC);
@@ -247,6 +262,7 @@ impl Simulation {
                 bounces: whole(b[20], u32::MAX as f64)? as u32,
                 steps: whole(b[21], u32::MAX as f64)? as u32,
                 rolling: whole(b[22], 1.0)? == 1,
+                kink: kink_at(&b[23..27])?,
             });
         }
         sim.balls =

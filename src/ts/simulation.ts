@@ -13,7 +13,7 @@ import { memory, ready } from "./wasm.js";
 
 /**
  * Any number of balls over one court. Call `step(dt)` once per animation frame with the
- * frame's duration in seconds; the simulation advances in fixed internal steps (1/120 s by
+ * frame's duration in seconds; the simulation advances in fixed internal steps (1/30 s by
  * default), so its states are the same at any frame rate.
  *
  * Unknown ids (never launched, or removed) read as absent everywhere: `state`,
@@ -24,6 +24,7 @@ import { memory, ready } from "./wasm.js";
 export class Simulation {
   #sim: glue.Simulation | null;
   #view: Float32Array | null = null;
+  #pathCache: Float32Array | null = null;
 
   /** A simulation with the given configuration; every field is optional. */
   constructor(config?: SimulationConfig) {
@@ -209,7 +210,7 @@ export class Simulation {
    */
   predict(id: number, bounces = 1, horizon = 10): Float32Array | null {
     const n = this.#predict(id, bounces, horizon);
-    return n === null ? null : this.#pathView(n).slice();
+    return n === null ? null : this.#pathView(n).slice(0, 3 * n);
   }
 
   /**
@@ -221,7 +222,9 @@ export class Simulation {
     const n = this.#predict(id, bounces, horizon);
     if (n === null) return null;
     const path = this.#pathView(n);
-    out.set(path.length <= out.length ? path : path.subarray(0, out.length));
+    // A loop, not `set` over a subarray: a new typed array costs more than these few copies.
+    const m = Math.min(3 * n, out.length);
+    for (let k = 0; k < m; k++) out[k] = path[k];
     return n;
   }
 
@@ -234,8 +237,15 @@ export class Simulation {
     return call(() => sim.predict(i, n, h));
   }
 
+  /** A view of the path buffer holding at least `points` points (kept while it stays valid). */
   #pathView(points: number): Float32Array {
-    return new Float32Array(memory().buffer, this.#live().pathPtr(), 3 * points);
+    const buffer = memory().buffer;
+    const ptr = this.#live().pathPtr();
+    let v = this.#pathCache;
+    if (v === null || v.buffer !== buffer || v.byteOffset !== ptr || v.length < 3 * points) {
+      v = this.#pathCache = new Float32Array(buffer, ptr, 3 * points);
+    }
+    return v;
   }
 
   /** The predicted next bounce of a ball within `horizon` s, or null (none, or an unknown id). */

@@ -164,9 +164,9 @@ export interface SimulationConfig {
   gravity?: number;
   /** Drag/lift fit, default "cross" (the paper's). */
   aero?: AeroModel;
-  /** Default "heun" (the paper's). */
+  /** Default "rk4" (classic fourth order; the paper uses "heun"). */
   integrator?: Integrator;
-  /** Internal step in s, in (0, 0.1]; default 1/120. */
+  /** Internal step in s, in (0, 0.1]; default 1/30. */
   step?: number;
   /** Longest flight in s, in (0, 600]; default 30. */
   maxTime?: number;

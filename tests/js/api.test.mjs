@@ -168,7 +168,7 @@ test("a negative frame (timer skew) advances nothing; NaN and non-numbers throw"
   sim.launch({ position: [0, 1, -10], velocity: [0, 3, 20], spin: [0, 0, 0] });
   assert.equal(sim.step(-0.0039), 0);
   assert.equal(sim.time, 0);
-  assert.equal(sim.step(1 / 60), 2);
+  assert.equal(sim.step(1 / 15), 2); // two steps of the default 1/30 s
   for (const bad of [Number.NaN, Infinity, -Infinity, "0.016", true, null, undefined, 1n]) {
     assert.throws(() => sim.step(bad), (e) => e instanceof Error && /`dt`/.test(e.message), String(bad));
   }
@@ -176,7 +176,9 @@ test("a negative frame (timer skew) advances nothing; NaN and non-numbers throw"
 });
 
 test("step(dt, until) holds the simulation at a step and keeps the frame; bad `until` throws", () => {
-  const sim = new Simulation();
+  // Steps of 1/120 s, so that the counts below are large.
+  const fine = { integrator: "heun", step: 1 / 120 };
+  const sim = new Simulation(fine);
   sim.launch({ position: [0, 1, -10], velocity: [0, 3, 20], spin: [0, 0, 0] });
   assert.equal(sim.steps, 0);
   assert.equal(sim.step(0.1, 5), 5);
@@ -189,7 +191,7 @@ test("step(dt, until) holds the simulation at a step and keeps the frame; bad `u
   for (let i = 0; i < 50; i++) sim.step(0.1, sim.steps);
   assert.equal(sim.step(0), 30);
   // The same states as plain stepping.
-  const plain = new Simulation();
+  const plain = new Simulation(fine);
   plain.launch({ position: [0, 1, -10], velocity: [0, 3, 20], spin: [0, 0, 0] });
   while (plain.steps < sim.steps) plain.step(1 / 120);
   assert.equal(plain.steps, sim.steps);

@@ -30,7 +30,7 @@ test("an exception while reading input leaves the instance usable", () => {
   assert.throws(() => new Simulation({ get airDensity() { throw new Error("cfg"); } }), isError(/`airDensity` could not be read: cfg/));
   assert.throws(() => new Simulation(throwing), isError(/could not be read|must be an object/));
   sim.launch(ball);
-  assert.equal(sim.step(1 / 60), 2);
+  assert.equal(sim.step(1 / 15), 2);
   assert.equal(sim.count, 1);
   sim.free();
 });
@@ -71,7 +71,7 @@ test("one ball cannot stop everyone: an absurd launch is refused at launch time"
   sim.launch(ball);
   assert.throws(() => sim.launch({ ...ball, velocity: [0, 0, 1e200] }), isError(/`state\.velocity\[2\]` must be a finite number in \[-150, 150\] \(got 1e\+200\)/));
   assert.throws(() => sim.launchShot({ origin: [0, 1, -11], speed: 1e200, elevation: 0 }), isError(/`state\.velocity/));
-  assert.equal(sim.step(1 / 60), 2);
+  assert.equal(sim.step(1 / 15), 2);
   sim.free();
 });
 
