@@ -402,3 +402,37 @@ spin_test! {
         }
     }
 }
+
+spin_test! {
+    /// The drawn ball touches the court at a bounce although the step straddles it: the blend
+    /// between the two step states passes through the contact (a straight blend over a 1/30 s
+    /// step would keep it centimetres up). Read in frames of 1/3000 s over the bounce's step.
+    fn rendering_passes_through_the_bounce() {
+        let mut sim = Simulation::new(SimConfig::default()).unwrap();
+        let r = sim.flight().radius();
+        let shot = Launch { origin: DVec3::new(0.0, 1.0, -11.0), speed: 25.0, elevation: 0.15, azimuth: 0.0, spin: 200.0, sidespin: 0.0 };
+        let id = sim.launch(shot.state(r).unwrap(), LaunchOptions::default()).unwrap();
+        let frame = 1.0 / 3000.0;
+        let (mut lowest, mut ends) = (f64::INFINITY, None);
+        for _ in 0..30_000 {
+            let last = sim.state(id).unwrap();
+            if sim.step(frame).unwrap() > 0 {
+                if ends.is_some() {
+                    break;
+                }
+                if sim.events().iter().any(|e| matches!(e.kind, EventKind::Bounce { .. })) {
+                    ends = Some((last, sim.state(id).unwrap()));
+                }
+            }
+            if ends.is_some() {
+                lowest = lowest.min(sim.interpolated(id).unwrap().pos.y);
+            }
+        }
+        let (a, b) = ends.expect("a bounce");
+        // A straight blend of the two step states is lowest at an end.
+        let straight = a.pos.y.min(b.pos.y);
+        eprintln!("over the bounce's step: drawn down to {lowest:.4} m, a straight blend {straight:.4} m (radius {r} m)");
+        assert!(straight - r > 0.01, "this shot's step does not straddle its bounce by much: {straight}");
+        assert!((lowest - r).abs() < 3e-3, "drawn {lowest} m at the bounce");
+    }
+}
