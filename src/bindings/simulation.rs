@@ -74,10 +74,25 @@ impl Simulation {
         })
     }
 
-    /// Launches a ball from a `layout("state")` record into region `region` (a
-    /// `names("region")` code, −1: the singles half across the net); returns its id.
-    pub fn launch(&mut self, state: &[f64], region: f64) -> Result<u32, Failure> {
-        let s = records::state(state)?;
+    /// Launches a ball at position `p` (m), velocity `v` (m/s) and spin `w` (rad/s) into
+    /// region `region` (a `names("region")` code, −1: the singles half across the net);
+    /// returns its id. (Nine numbers, not a record: a relaunch per landed ball is on a game's
+    /// hot path, and an array argument costs an allocation in wasm memory.)
+    #[allow(clippy::too_many_arguments)]
+    pub fn launch(
+        &mut self,
+        px: f64,
+        py: f64,
+        pz: f64,
+        vx: f64,
+        vy: f64,
+        vz: f64,
+        wx: f64,
+        wy: f64,
+        wz: f64,
+        region: f64,
+    ) -> Result<u32, Failure> {
+        let s = records::state(&[px, py, pz, vx, vy, vz, wx, wy, wz])?;
         self.add(s, region)
     }
 
@@ -88,10 +103,24 @@ impl Simulation {
         self.add(s, region)
     }
 
-    /// Puts ball `id` back into play from a `layout("state")` record, keeping its id;
-    /// `false` if there is no ball with this id.
-    pub fn relaunch(&mut self, id: u32, state: &[f64], region: f64) -> Result<bool, Failure> {
-        let s = records::state(state)?;
+    /// Puts ball `id` back into play at position `p`, velocity `v` and spin `w` (as
+    /// `launch`), keeping its id; `false` if there is no ball with this id.
+    #[allow(clippy::too_many_arguments)]
+    pub fn relaunch(
+        &mut self,
+        id: u32,
+        px: f64,
+        py: f64,
+        pz: f64,
+        vx: f64,
+        vy: f64,
+        vz: f64,
+        wx: f64,
+        wy: f64,
+        wz: f64,
+        region: f64,
+    ) -> Result<bool, Failure> {
+        let s = records::state(&[px, py, pz, vx, vy, vz, wx, wy, wz])?;
         let done = self.inner.relaunch(BallId(id), s, options(region)?)?;
         self.dirty = true;
         Ok(done)

@@ -45,7 +45,7 @@ export class Simulation {
    */
   launch(state: BallStateInput, region?: RegionName): number {
     const sim = this.#live();
-    return withRecord(stateRecord(state, "state"), (r) => sim.launch(r, regionCode(region)));
+    return withRecord(stateRecord(state, "state"), (r) => sim.launch(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], regionCode(region)));
   }
 
   /** Launches a ball from a shot `{ origin, speed, elevation, azimuth?, spin?, sidespin? }`, such as an aim result's `launch`. */
@@ -61,7 +61,7 @@ export class Simulation {
   relaunch(id: number, state: BallStateInput, region?: RegionName): boolean {
     const sim = this.#live();
     const i = u32(id, "id");
-    return withRecord(stateRecord(state, "state"), (r) => sim.relaunch(i, r, regionCode(region)));
+    return withRecord(stateRecord(state, "state"), (r) => sim.relaunch(i, r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], regionCode(region)));
   }
 
   /**
@@ -70,8 +70,8 @@ export class Simulation {
    * ball's predicted path (or the most comfortable, `prefer: "comfortable"`) on the player's
    * side, after at most `maxBounces` bounces (at least one without volleys), its centre in
    * the player's height window, and no further from the player than its reach plus its run
-   * speed times the time after its reaction. The path is searched at a quarter internal step
-   * and the earliest moment refined to 1e-9 s. Throws for an unknown id.
+   * speed times the time after its reaction. The path is searched every 1/480 s (2.1 ms) or
+   * finer and the earliest moment refined to 1e-9 s. Throws for an unknown id.
    */
   intercept(ball: number | BallStateInput, player: Player, options?: InterceptOptions): InterceptResult {
     const sim = this.#live();
