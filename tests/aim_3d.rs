@@ -124,3 +124,38 @@ spin_test! {
         assert!(curved * 2 >= hits, "only {curved} of {hits} shots needed a turned heading");
     }
 }
+
+spin_test! {
+    /// Two requests of the benchmark set that a 5 m/s cross wind used to leave unreachable,
+    /// although they are not: a slow backspin lob (no shot on the target's own heading reaches
+    /// it, the still-air shot says how far to turn into the wind) and a serve held on the net
+    /// (its Newton steps converged a hair under the clearance they aimed at). Both now land
+    /// within 1 mm in the simulation.
+    fn cross_wind_shots_once_reported_unreachable_are_hits() {
+        let mut cfg = SimConfig::default();
+        cfg.flight.physics.wind = DVec3::new(5.0, 0.0, 0.0);
+        let cases = [
+            (DVec3::new(-0.8792715206981516, 0.9282690331520401, -8.684620650287568), (3.1598542446108064, 0.9103464714652584), (4.0, 25.0), (0.2744635672983178, 0.7457024653367867), (-290.7829370112559, -140.7829370112559)),
+            (DVec3::new(-0.262605102659647, 2.678083651273887, 11.885), (1.6428336393858731, -2.767117187528379), (25.0, 60.0), (-0.20943951023931956, 0.17453292519943295), (-100.0, 400.0)),
+        ];
+        for (contact, target, speed, elevation, spin) in cases {
+            let req = AimRequest {
+                contact,
+                target,
+                bounds: spinshot::aim::Bounds {
+                    speed: Range::new(speed.0, speed.1),
+                    elevation: Range::new(elevation.0, elevation.1),
+                    spin: Range::new(spin.0, spin.1),
+                    sidespin: Range::new(-200.0, 200.0),
+                },
+                ..AimRequest::default()
+            };
+            let r = aim(&cfg.flight, &cfg.net, &req).unwrap();
+            assert_eq!(r.status, Status::Hit, "{req:?}: {r:?}");
+            let (p, clearance) = fly(&cfg, &r);
+            let miss = (p - DVec3::new(target.0, 0.0, target.1)).length();
+            assert!(miss < 1e-3, "missed by {miss} m");
+            assert!(clearance >= cfg.flight.physics.ball.radius - 1e-9, "cleared the net by {clearance}");
+        }
+    }
+}

@@ -194,6 +194,10 @@ impl Search<'_> {
         // have been flown (the miss varies with the heading when the wind matters), a plain
         // turn by the miss before.
         let mut history: Option<(f64, f64)> = None;
+        // A cross wind can leave the target's own heading without any shot on target (a slow
+        // shot drifts too far); then the still-air shot, flown in the wind, says how far to
+        // turn into it (once).
+        let mut probed = false;
         let mut next_heading = |az: f64, miss: f64| -> f64 {
             let next = match history {
                 Some((a0, m0)) if m0 != miss && a0 != az => az - miss * (az - a0) / (miss - m0),
@@ -238,6 +242,14 @@ impl Search<'_> {
             self.iterations += out.iterations;
             termination = out.termination;
             let Some(e) = out.best else {
+                if last.is_none() && !probed {
+                    probed = true;
+                    if let Some(e) = self.still_air_probe(az, s) {
+                        az = next_heading(az, self.turn(&e));
+                        last = Some((self.problem(az, s), e));
+                        continue;
+                    }
+                }
                 // Nothing on this heading: the last shot found (with its own heading), if any.
                 return match last {
                     Some((problem, e)) => self.trial(problem, Some(e), false, termination),
@@ -254,6 +266,37 @@ impl Search<'_> {
             Some((problem, e)) => self.trial(problem, Some(e), false, termination),
             None => self.trial(self.problem(az, s), None, false, termination),
         }
+    }
+
+    /// The fastest shot of heading `az` and sidespin `s` in still air, flown (exactly) in the
+    /// wind on the same heading; `None` without a still-air shot, a wind or budget.
+    fn still_air_probe(&mut self, az: f64, s: f64) -> Option<Eval> {
+        let mut config = *self.plane.flight().config();
+        if config.physics.wind == DVec3::ZERO {
+            return None;
+        }
+        config.physics.wind = DVec3::ZERO;
+        let still = config.build().ok()?;
+        let (req, b) = (self.req, self.req.bounds);
+        let problem = FlightProblem::curved(
+            still,
+            req.contact,
+            req.target,
+            [b.speed, b.elevation, b.spin],
+            self.net,
+            self.margin,
+            az,
+            s,
+        )
+        .with_gates(self.plane.gates());
+        let mut p = self.budgeted(problem);
+        let out = run(req.method, &mut p, req.tolerance);
+        self.charge(&p);
+        let shot = out.best?;
+        let mut windy = self.budgeted(self.problem(az, s));
+        let e = windy.evaluate(shot.z).ok().flatten();
+        self.charge(&windy);
+        e
     }
 
     /// The problem of heading `az` and sidespin `s`.
@@ -383,7 +426,9 @@ impl Search<'_> {
         for _ in 0..LOCAL_EXACT_STEPS {
             let e = p.evaluate(z).ok()??;
             let fz = f(&e)?;
-            if math::abs(fz[0]) <= eps && fz[1] >= 0.0 && fz[1] <= COARSE_EPS * 100.0 {
+            // Held on the net to rounding: NET_EPS above it, give or take half of that (Newton
+            // converges onto the clearance from either side).
+            if math::abs(fz[0]) <= eps && fz[1] >= -0.5 * NET_EPS && fz[1] <= COARSE_EPS * 100.0 {
                 return Some(e);
             }
             newton(&mut z, fz, &jac)?;
