@@ -56,21 +56,25 @@ export function optObject(v: unknown, field: string): object | undefined {
 }
 
 /**
- * Rejects keys of `obj` outside `allowed` (a misspelt option would otherwise be silently
- * ignored). Symbol keys are ignored.
+ * Rejects enumerable keys of `obj` (its own and inherited ones) outside `allowed` (a misspelt
+ * option would otherwise be silently ignored). Symbol keys are ignored. A `for…in` loop, not
+ * `Object.keys`: no array per call (a launch per landed ball is on a game's hot path).
  */
 export function onlyKeys(obj: object, allowed: readonly string[], field: string): void {
-  let keys: string[];
+  let unknown: string | undefined;
   try {
-    keys = Object.keys(obj);
+    for (const k in obj) {
+      if (!allowed.includes(k)) {
+        unknown = k;
+        break;
+      }
+    }
   } catch (e) {
     throw new Error(`\`${field}\` could not be read: ${e instanceof Error ? e.message : describe(e)}`);
   }
-  for (const k of keys) {
-    if (!allowed.includes(k)) {
-      const where = field ? `${field}.${k}` : k;
-      throw new TypeError(`unknown field \`${where}\` (expected one of: ${allowed.join(", ")})`);
-    }
+  if (unknown !== undefined) {
+    const where = field ? `${field}.${unknown}` : unknown;
+    throw new TypeError(`unknown field \`${where}\` (expected one of: ${allowed.join(", ")})`);
   }
 }
 
