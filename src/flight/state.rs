@@ -37,6 +37,16 @@ impl BallState {
             ["state.spin.x", "state.spin.y", "state.spin.z"],
         ];
         let limits = [MAX_POSITION, MAX_SPEED, MAX_SPIN];
+        // The common case in plain comparisons (false for NaN too); the table of checks, which
+        // names the first bad component, only for a bad state. (A launch per landed ball is
+        // on a game's hot path: the table costs about 100 ns in wasm.)
+        let fine = [self.pos, self.vel, self.spin]
+            .iter()
+            .zip(limits)
+            .all(|(v, m)| v.to_array().iter().all(|x| crate::math::abs(*x) <= m));
+        if fine {
+            return Ok(());
+        }
         let mut checks = [("", 0.0, crate::error::Expected::Finite); 9];
         for (k, v) in [self.pos, self.vel, self.spin].iter().enumerate() {
             for (i, x) in v.to_array().into_iter().enumerate() {
