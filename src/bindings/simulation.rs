@@ -39,15 +39,17 @@ impl Simulation {
         self.render.clear();
         self.ids.clear();
         let (render, ids) = (&mut self.render, &mut self.ids);
-        self.inner.for_each_interpolated(|id, s| {
+        render.reserve(6 * self.inner.len());
+        ids.reserve(self.inner.len());
+        self.inner.for_each_drawn(|id, pos, spin| {
             ids.push(id.0);
             render.extend_from_slice(&[
-                s.pos.x as f32,
-                s.pos.y as f32,
-                s.pos.z as f32,
-                s.spin.x as f32,
-                s.spin.y as f32,
-                s.spin.z as f32,
+                pos.x as f32,
+                pos.y as f32,
+                pos.z as f32,
+                spin.x as f32,
+                spin.y as f32,
+                spin.z as f32,
             ]);
         });
     }

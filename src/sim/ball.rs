@@ -76,17 +76,26 @@ impl Slot {
     /// The state to draw `a ∈ [0, 1]` of the way from the previous step state to the last:
     /// a blend of the two, its position through the step's first contact if it had one.
     pub fn blended(&self, a: f64) -> BallState {
-        let mut s = self.prev.lerp(&self.state, a);
-        if let Some((th, p)) = self.kink {
-            s.pos = if a < th {
-                self.prev.pos.lerp(p, a / th)
-            } else if th < 1.0 {
-                p.lerp(self.state.pos, (a - th) / (1.0 - th))
-            } else {
-                p
-            };
+        let (pos, spin) = self.drawn(a);
+        BallState {
+            pos,
+            vel: self.prev.vel.lerp(self.state.vel, a),
+            spin,
         }
-        s
+    }
+
+    /// The position and spin of [`Slot::blended`] (what a renderer draws), without the
+    /// velocity.
+    #[inline]
+    pub fn drawn(&self, a: f64) -> (DVec3, DVec3) {
+        let spin = self.prev.spin.lerp(self.state.spin, a);
+        let pos = match self.kink {
+            None => self.prev.pos.lerp(self.state.pos, a),
+            Some((th, p)) if a < th => self.prev.pos.lerp(p, a / th),
+            Some((th, p)) if th < 1.0 => p.lerp(self.state.pos, (a - th) / (1.0 - th)),
+            Some((_, p)) => p,
+        };
+        (pos, spin)
     }
 
     /// One internal step from simulation time `t0`; pushes this step's events in order.
@@ -391,6 +400,7 @@ impl Slot {
 
     /// Ends a step at state `s` (time `t_end`): counts it, and takes the ball out of play if
     /// it sank, left the play area or ran out of time. Returns whether it is still in play.
+    #[inline(always)]
     fn finish(
         &mut self,
         s: BallState,

@@ -277,6 +277,16 @@ impl Simulation {
         self.slot(id).map(|b| b.blended(a))
     }
 
+    /// Calls `f` with each ball's id and the position and spin it is drawn with (those of
+    /// [`Simulation::interpolated`]), in launch order: what a render buffer needs.
+    pub fn for_each_drawn(&self, mut f: impl FnMut(BallId, glam::DVec3, glam::DVec3)) {
+        let a = self.alpha();
+        for b in self.balls.slots() {
+            let (pos, spin) = b.drawn(a);
+            f(b.id, pos, spin);
+        }
+    }
+
     /// Calls `f` with each ball's id and interpolated state, in launch order.
     pub fn for_each_interpolated(&self, mut f: impl FnMut(BallId, &BallState)) {
         let a = self.alpha();
