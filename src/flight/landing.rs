@@ -49,6 +49,39 @@ impl Landing {
     }
 }
 
+/// A margin, m, far above the rounding by which the end value of a step's cubic (what
+/// [`super::Segment::crossing`] tests) can differ from the end position itself (a few ulp of
+/// positions within 1000 m and of a step's velocity terms).
+const QUIET: f64 = 1e-6;
+
+/// Whether step `seg` certainly holds none of the events [`Flight::fly_to_ground_through`]
+/// looks for: it starts and ends above the ground, stays on one side of the net plane (or
+/// that crossing is recorded already), and crosses no gate still unrecorded — so skipping
+/// the searches changes nothing. The ground and the net are judged on the end positions with
+/// the margin [`QUIET`]; the gates' test is the searches' own.
+#[inline(always)]
+fn quiet(
+    seg: &super::Segment,
+    r: f64,
+    net_open: bool,
+    gates: &[Gate],
+    heights: &[Option<f64>],
+) -> bool {
+    let (a, b) = (&seg.start.pos, &seg.end.pos);
+    if a.y <= r || b.y <= r + QUIET {
+        return false;
+    }
+    if net_open && !((a.z > 0.0 && b.z > QUIET) || (a.z < 0.0 && b.z < -QUIET)) {
+        return false;
+    }
+    gates.iter().zip(heights).all(|(g, height)| {
+        height.is_some() || {
+            let (f0, f1) = (g.dir.dot(*a) - g.level, g.dir.dot(*b) - g.level);
+            (f0 > 0.0 && f1 > 0.0) || (f0 < 0.0 && f1 < 0.0)
+        }
+    })
+}
+
 impl Flight {
     /// Flies `start` (no contacts: the net is not an obstacle here) until the centre comes
     /// down to one radius above the court. `None` if it is still in the air after the step
@@ -77,6 +110,11 @@ impl Flight {
         for i in 0..self.step_limit() {
             let t = i as f64 * h;
             let seg = self.segment(&s, h, t)?;
+            if quiet(&seg, r, net.is_none(), gates, heights) {
+                // No event can lie in this step (what the searches below would conclude).
+                s = seg.end;
+                continue;
+            }
             let ground = seg.crossing(Axis::Y, r);
             for (g, height) in gates.iter().zip(heights.iter_mut()) {
                 if height.is_none() {
