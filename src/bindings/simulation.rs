@@ -36,14 +36,14 @@ impl Simulation {
             return;
         }
         self.dirty = false;
-        self.render.clear();
-        self.ids.clear();
-        let (render, ids) = (&mut self.render, &mut self.ids);
-        render.reserve(6 * self.inner.len());
-        ids.reserve(self.inner.len());
-        self.inner.for_each_drawn(|id, pos, spin| {
-            ids.push(id.0);
-            render.extend_from_slice(&[
+        // Sized once, then written in place (no growth checks per ball).
+        let n = self.inner.len();
+        self.render.resize(6 * n, 0.0);
+        self.ids.resize(n, 0);
+        let slots = self.render.chunks_exact_mut(6).zip(self.ids.iter_mut());
+        for ((out, id_out), (id, pos, spin)) in slots.zip(self.inner.drawn()) {
+            *id_out = id.0;
+            out.copy_from_slice(&[
                 pos.x as f32,
                 pos.y as f32,
                 pos.z as f32,
@@ -51,7 +51,7 @@ impl Simulation {
                 spin.y as f32,
                 spin.z as f32,
             ]);
-        });
+        }
     }
 
     fn add(&mut self, state: crate::flight::BallState, region: f64) -> Result<u32, Failure> {

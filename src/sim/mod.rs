@@ -277,14 +277,14 @@ impl Simulation {
         self.slot(id).map(|b| b.blended(a))
     }
 
-    /// Calls `f` with each ball's id and the position and spin it is drawn with (those of
+    /// Each ball's id and the position (m) and spin (rad/s) it is drawn with (those of
     /// [`Simulation::interpolated`]), in launch order: what a render buffer needs.
-    pub fn for_each_drawn(&self, mut f: impl FnMut(BallId, glam::DVec3, glam::DVec3)) {
+    pub fn drawn(&self) -> impl Iterator<Item = (BallId, glam::DVec3, glam::DVec3)> + '_ {
         let a = self.alpha();
-        for b in self.balls.slots() {
+        self.balls.slots().iter().map(move |b| {
             let (pos, spin) = b.drawn(a);
-            f(b.id, pos, spin);
-        }
+            (b.id, pos, spin)
+        })
     }
 
     /// Calls `f` with each ball's id and interpolated state, in launch order.
