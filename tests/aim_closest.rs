@@ -99,11 +99,12 @@ fn the_closest_shot_is_within_a_centimetre_of_brute_force() {
         reqs.push(r);
     }
     let mut worst: f64 = f64::NEG_INFINITY;
-    for req in &reqs {
-        // A budget for the search: at the default 600 flights a target just behind the net
-        // spends it on the failed solve (see the README).
+    // At the default cap (600 flights: a target just behind the net spends most of it on the
+    // failed solve, whose nearest net-clearing flight is then where the search starts) and
+    // with room for the whole search.
+    for (req, cap) in reqs.iter().flat_map(|r| [(r, None), (r, Some(3000))]) {
         let req = &AimRequest {
-            max_flights: Some(3000),
+            max_flights: cap,
             ..*req
         };
         let r = aim(&cfg.flight, &cfg.net, req).unwrap();
@@ -118,7 +119,7 @@ fn the_closest_shot_is_within_a_centimetre_of_brute_force() {
             [r.launch.speed, r.launch.elevation, r.launch.spin]
         );
         eprintln!(
-            "target {:?}: closest {:.4} m, brute force {:.4} m ({:?})",
+            "target {:?}, cap {cap:?}: closest {:.4} m, brute force {:.4} m ({:?})",
             req.target, r.miss, reference, r.status
         );
         worst = worst.max(gap);
@@ -132,7 +133,7 @@ fn the_closest_shot_is_within_a_centimetre_of_brute_force() {
         }
     }
     eprintln!(
-        "closest vs brute force over {} unreachable requests: worst {:+.4} m",
+        "closest vs brute force over {} unreachable requests, at the default cap and at 3000 flights: worst {:+.4} m",
         reqs.len(),
         worst
     );

@@ -63,6 +63,9 @@ pub(super) struct Found {
     pub evaluations: u64,
     /// The last solver run's iterations (summed) and termination.
     pub output: SolverOutput,
+    /// Of a planar aim: the net-clearing flight landing nearest the target distance of all it
+    /// flew (see [`Budgeted::nearest`]).
+    pub nearest: Option<Eval>,
 }
 
 /// A wind across the heading below this (m/s) is none (the rounding of the heading's sine).
@@ -97,6 +100,7 @@ pub(super) fn planar(problem: FlightProblem, req: &AimRequest, budget: Budget) -
         evaluations: p.evaluations(),
         problem: p.problem().clone(),
         output,
+        nearest: p.nearest(),
     }
 }
 
@@ -132,6 +136,7 @@ pub(super) fn solve(
         flights: search.spent.0,
         evaluations: search.spent.1,
         output,
+        nearest: None,
     }
 }
 

@@ -56,14 +56,21 @@ pub(crate) const REFINE_FLIGHTS: u32 = 240;
 /// search over (speed, elevation, spin) within the bounds, on exact flights, moving to any
 /// neighbour that clears the net and lands closer (`miss`: the landing's distance from the
 /// target, m) and halving the steps when none does, until they are below 1 mm/s, 10 µrad and
-/// 0.01 rad/s, or [`REFINE_FLIGHTS`] are spent.
+/// 0.01 rad/s, or [`REFINE_FLIGHTS`] are spent. The first steps are `scale` times an eighth
+/// of the bounds' widths (a sixteenth in elevation): 1 from a grid point, less from a start
+/// already near.
 pub(crate) fn refine<P: ShotProblem>(
     p: &mut Budgeted<P>,
     start: Eval,
     miss: impl Fn(&Eval) -> f64,
+    scale: f64,
 ) -> Eval {
     let b = p.bounds();
-    let mut step = [b[0].width() / 8.0, b[1].width() / 16.0, b[2].width() / 8.0];
+    let mut step = [
+        b[0].width() / 8.0 * scale,
+        b[1].width() / 16.0 * scale,
+        b[2].width() / 8.0 * scale,
+    ];
     const MIN: [f64; 3] = [1e-3, 1e-5, 1e-2];
     let mut best = start;
     let mut best_miss = miss(&start);

@@ -419,28 +419,48 @@ fn aim_point(flight: &FlightConfig, net: &Net, req: &AimRequest) -> Result<AimRe
         flights,
         evaluations,
         output: out,
+        nearest,
     } = found;
     let (status, eval, problem) = if hit {
         (Status::Hit, best, problem)
     } else {
         let mut p = Budgeted::new(problem, cap.saturating_sub(flights));
         p.set_max_evaluations(MAX_AIM_EVALUATIONS.saturating_sub(evaluations));
-        let (reason, closest) = diagnose::closest(&mut p);
-        // From the grid's nearest net-clearing shot to the nearest one.
+        // The failed solve's nearest net-clearing flight, flown exactly (it may have been on
+        // the search model), before the grid spends the rest.
+        let from_solve = match nearest {
+            Some(n) if req.closest => p.evaluate(n.z).ok().flatten().filter(|e| e.clears()),
+            _ => None,
+        };
+        let (reason, grid) = diagnose::closest(&mut p);
+        // From each net-clearing start — the grid's and the solve's, the nearer first (the
+        // compass search is local: either can end nearer; the solve's, near already, with
+        // smaller first steps) — to the nearest shot; the nearer.
         let target = DVec3::new(req.target.0, 0.0, req.target.1);
-        let closest = closest.map(|e| {
-            if e.clears() && req.closest {
-                diagnose::refine(&mut p, e, |e| crate::math::length(e.landing - target))
+        let dist = |e: &Eval| crate::math::length(e.landing - target);
+        let mut starts = [(grid.filter(|e| e.clears()), 1.0), (from_solve, 0.125)];
+        if let [(Some(g), _), (Some(s), _)] = starts {
+            if dist(&s) < dist(&g) {
+                starts.swap(0, 1);
+            }
+        }
+        let mut closest = grid.filter(|e| !e.clears());
+        for (e, scale) in starts {
+            let Some(e) = e else { continue };
+            let e = if req.closest {
+                diagnose::refine(&mut p, e, dist, scale)
             } else {
                 e
+            };
+            if closest.is_none_or(|c| !c.clears() || dist(&e) < dist(&c)) {
+                closest = Some(e);
             }
-        });
+        }
         let mut spent = (p.flights(), p.evaluations());
         let mut problem = p.problem().clone();
         // In the shot's plane, the reachable landings nearest an unreachable target lie on the
         // line through it, beyond it (too long) or before it (too short): bisect for the
         // nearest reachable target there with the solver itself.
-        let mut closest = closest;
         if let (Some(c), true) = (closest, problem.is_planar() && req.closest) {
             let sign = match reason {
                 Reason::TooLong => Some(1.0),

@@ -132,6 +132,8 @@ pub struct Budgeted<P> {
     cap: u32,
     evaluations: u64,
     max_evaluations: u64,
+    /// The net-clearing flight landing nearest the target distance so far (exact or coarse).
+    nearest: Option<Eval>,
 }
 
 impl<P: ShotProblem> Budgeted<P> {
@@ -143,7 +145,15 @@ impl<P: ShotProblem> Budgeted<P> {
             cap,
             evaluations: 0,
             max_evaluations: u64::MAX,
+            nearest: None,
         }
+    }
+
+    /// The net-clearing flight (exact or on the search model) whose landing distance came
+    /// nearest the target's of all flown so far: for an unreachable target, where the closest
+    /// shot's search starts (a failed solve has flown hundreds of flights near it).
+    pub fn nearest(&self) -> Option<Eval> {
+        self.nearest
     }
 
     /// Caps the force evaluations at `max` (never below those already spent); the flight
@@ -215,6 +225,15 @@ impl<P: ShotProblem> Budgeted<P> {
         self.evaluations = self
             .evaluations
             .saturating_add(self.problem.cost(e.as_ref(), coarse));
+        if let Some(e) = e.filter(|e| e.clears()) {
+            let t = self.problem.target();
+            if self
+                .nearest
+                .is_none_or(|n| crate::math::abs(e.miss(t)) < crate::math::abs(n.miss(t)))
+            {
+                self.nearest = Some(e);
+            }
+        }
         Ok(e)
     }
 }
