@@ -1,8 +1,9 @@
-//! The flight equations over "lanes": one `f64` (every target) or two balls at once in a
-//! wasm SIMD128 `f64x2` (wasm32 built with `+simd128`). The force and integrator code is
-//! written once, generic over [`Lane`], so both instantiations perform the same IEEE
-//! operations in the same order (lane-wise `+ − × ÷ √` are exactly rounded, no fused
-//! multiply-add): two balls stepped together get exactly the bits of each stepped alone.
+//! The flight equations over "lanes": one `f64` (every target), two balls at once in a
+//! wasm SIMD128 `f64x2`, or four in a pair of them whose instructions interleave (wasm32
+//! built with `+simd128`). The force and integrator code is written once, generic over
+//! [`Lane`], so every instantiation performs the same IEEE operations in the same order
+//! (lane-wise `+ − × ÷ √` are exactly rounded, no fused multiply-add): balls stepped together
+//! get exactly the bits of each stepped alone.
 
 use core::ops::{Add, Mul, Sub};
 
