@@ -282,20 +282,8 @@ impl Search<'_> {
         }
         config.physics.wind = DVec3::ZERO;
         let still = config.build().ok()?;
-        let (req, b) = (self.req, self.req.bounds);
-        let problem = FlightProblem::curved(
-            still,
-            req.contact,
-            req.target,
-            [b.speed, b.elevation, b.spin],
-            self.net,
-            self.margin,
-            az,
-            s,
-        )
-        .with_gates(self.plane.gates());
-        let mut p = self.budgeted(problem);
-        let out = run(req.method, &mut p, req.tolerance);
+        let mut p = self.budgeted(self.problem_in(still, az, s));
+        let out = run(self.req.method, &mut p, self.req.tolerance);
         self.charge(&p);
         let shot = out.best?;
         let mut windy = self.budgeted(self.problem(az, s));
@@ -306,9 +294,14 @@ impl Search<'_> {
 
     /// The problem of heading `az` and sidespin `s`.
     fn problem(&self, az: f64, s: f64) -> FlightProblem {
+        self.problem_in(*self.plane.flight(), az, s)
+    }
+
+    /// [`Search::problem`] flown with `flight` (the request's physics, or still air).
+    fn problem_in(&self, flight: crate::flight::Flight, az: f64, s: f64) -> FlightProblem {
         let (req, b) = (self.req, self.req.bounds);
         FlightProblem::curved(
-            *self.plane.flight(),
+            flight,
             req.contact,
             req.target,
             [b.speed, b.elevation, b.spin],
