@@ -143,6 +143,11 @@ impl Net {
         }
     }
 
+    /// The greatest height of the top of the net, m: at the posts or at the centre strap.
+    pub fn top(&self) -> f64 {
+        self.post_height.max(self.centre_height)
+    }
+
     /// Height of the top of the net (m) at `x` (m); 0 beyond the posts.
     pub fn height_at(&self, x: f64) -> f64 {
         let ax = crate::math::abs(x);

@@ -101,6 +101,15 @@ impl Segment {
         best
     }
 
+    /// A lower bound on the centre's height over the step, m: the least of the cubic's four
+    /// Bézier control heights (the curve lies in their convex hull). Exact to rounding.
+    #[inline]
+    pub fn lowest_bound(&self) -> f64 {
+        let (p0, p1) = (self.start.pos.y, self.end.pos.y);
+        let (m0, m1) = (self.start.vel.y * self.h, self.end.vel.y * self.h);
+        p0.min(p1).min(p0 + m0 / 3.0).min(p1 - m1 / 3.0)
+    }
+
     /// The fraction of the step at which coordinate `axis` first reaches `level` moving in
     /// the direction `end − start`, if the ends lie on opposite sides (the end may touch).
     pub fn crossing(&self, axis: Axis, level: f64) -> Option<f64> {

@@ -149,8 +149,13 @@ impl Slot {
             } else {
                 None
             };
+            // The whole step a radius above the net's top (more, by far, than rounding):
+            // the mesh and cord searches below would find nothing, so they are skipped.
+            let above_net = seg.lowest_bound() > net.top() + r + 1e-9;
             // The ball's front reaches the net plane: centre one radius short of it.
-            let touch_level = if s.pos.z < -r {
+            let touch_level = if above_net {
+                None
+            } else if s.pos.z < -r {
                 Some(-r)
             } else if s.pos.z > r {
                 Some(r)
@@ -168,7 +173,10 @@ impl Slot {
                     .then_some((th, Some(lv)))
             });
             // The cord: the centre within a radius of its surface.
-            if let Some(th) = seg.cord_contact(r + rc, net) {
+            if let Some(th) = (!above_net)
+                .then(|| seg.cord_contact(r + rc, net))
+                .flatten()
+            {
                 if th <= limit && within(seg.position(th)) && net_hit.is_none_or(|m| th < m.0) {
                     net_hit = Some((th, None));
                 }

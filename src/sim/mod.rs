@@ -357,39 +357,50 @@ impl Simulation {
         let slots = self.balls.slots_mut();
         let n = slots.len();
         // Four balls at a time (two SIMD vectors on wasm), then two, then one: their
-        // whole-step ends; a ball whose step holds an event finishes it from there. Balls
-        // leaving play are removed after.
+        // whole-step ends.
+        // A ball's step from its whole-step end: most hold no event; the others finish from
+        // there. Balls leaving play are removed after.
+        #[inline(always)]
+        fn settle(
+            b: &mut Slot,
+            end: BallState,
+            (flight, config, t0): (&Flight, &SimConfig, f64),
+            events: &mut Vec<Event>,
+        ) -> bool {
+            match b.step_without_events(end, flight, config, t0, events) {
+                Some(alive) => alive,
+                None => step_with_events(b, flight, config, t0, end, events),
+            }
+        }
+        let ctx = (flight, config, t0);
         let mut i = 0;
-        while i < n {
-            let mut ends = [None; 4];
-            let taken = if i + 4 <= n {
-                let s = &slots[i..i + 4];
-                let quad =
-                    flight.step_quad([&s[0].state, &s[1].state, &s[2].state, &s[3].state], h);
-                ends = quad.map(Some);
-                4
-            } else if i + 2 <= n {
-                let (a, b) = flight.step_pair(&slots[i].state, &slots[i + 1].state, h);
-                (ends[0], ends[1]) = (Some(a), Some(b));
-                2
-            } else {
-                let i_ = flight.config().integrator;
-                ends[0] = Some(i_.step(flight.forces(), &slots[i].state, h));
-                1
-            };
-            for (j, end) in ends.into_iter().take(taken).enumerate() {
-                let Some(end) = end else { continue };
-                let k = i + j;
-                let b = &mut slots[k];
-                let alive = match b.step_without_events(end, flight, config, t0, events) {
-                    Some(alive) => alive,
-                    None => step_with_events(b, flight, config, t0, end, events),
-                };
-                if !alive {
-                    dead.push(k);
+        while i + 4 <= n {
+            let s = &mut slots[i..i + 4];
+            let ends = flight.step_quad([&s[0].state, &s[1].state, &s[2].state, &s[3].state], h);
+            for (j, (b, end)) in s.iter_mut().zip(ends).enumerate() {
+                if !settle(b, end, ctx, events) {
+                    dead.push(i + j);
                 }
             }
-            i += taken;
+            i += 4;
+        }
+        if i + 2 <= n {
+            let (a, b) = flight.step_pair(&slots[i].state, &slots[i + 1].state, h);
+            for (j, end) in [a, b].into_iter().enumerate() {
+                if !settle(&mut slots[i + j], end, ctx, events) {
+                    dead.push(i + j);
+                }
+            }
+            i += 2;
+        }
+        if i < n {
+            let end = flight
+                .config()
+                .integrator
+                .step(flight.forces(), &slots[i].state, h);
+            if !settle(&mut slots[i], end, ctx, events) {
+                dead.push(i);
+            }
         }
         self.balls.remove_positions(dead);
         self.steps += 1;
