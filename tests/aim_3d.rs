@@ -61,7 +61,10 @@ spin_test! {
 /// when the frontier's slope came from one four-lane flight instead of a second frontier
 /// solve: that changed the flight counts alone (the digest without them,
 /// 0x1db1f0a5920dcf12 0x9beac6e6e62091fe natively, was the same before and after).
-const PLANAR: (u64, u64) = (0x1d6ecc1baf6c83df, 0xdfa859bb71a5e2da);
+/// Retaken when the net solve found the end of the landing curve (the slowest speed on
+/// target) directly instead of bisecting towards it: 3 of the 416 hits moved, their flight
+/// times by at most 6.7e-15 relative; no status changed; 25 571 → 24 939 flights.
+const PLANAR: (u64, u64) = (0xc8e486b7111523a0, 0x8a1d5dace3edb6cd);
 const PLANAR_WASM: (u64, u64) = (0x29dd3c83819ad935, 0x6d2b251ee3fdd461);
 
 use spinshot::aim::{Range, Status};

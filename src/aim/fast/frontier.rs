@@ -144,19 +144,46 @@ impl<P: ShotProblem> Fast<'_, P> {
         let mut vg = guess.1;
         let mut k = None;
         let shot = |br: &Bracket<Option<Eval>>| br.hi().and_then(|h| h.data);
+        let mut curve_end_tried = false;
         for _ in 0..16 {
             if self.p.flights() - budget_start > NET_SOLVE_FLIGHTS {
                 return Ok(None);
             }
             let Some((e, kn)) = self.speed_root_near(m, x, w, vg, k)? else {
-                // No speed in the bounds lands this elevation on the target: look lower.
-                match br.lo() {
-                    Some(l) if x - l.x > 1e-9 => {
-                        x = 0.5 * (l.x + x);
+                // No speed in the bounds lands this elevation on the target: the landing
+                // curve ends below it, where the slowest speed lands on the target, and
+                // that end clears the net most.
+                let Some(l) = br.lo().map(|l| l.x).filter(|l| x - l > 1e-9) else {
+                    return Ok(None);
+                };
+                if !curve_end_tried {
+                    curve_end_tried = true;
+                    if let Some(end) = self.slowest_on_target(m, w, l, x)? {
+                        let Some(gb) = g(&end) else { return Ok(None) };
+                        if math::abs(gb) <= 0.5 * NET_EPS {
+                            return Ok(Some(end));
+                        }
+                        if gb < 0.0 {
+                            // Even the end of the curve passes below the net.
+                            return Ok(None);
+                        }
+                        let xb = end.z[1];
+                        br.update(End {
+                            x: xb,
+                            f: gb,
+                            data: Some(end),
+                        });
+                        match br.next(1e-3) {
+                            Some(next) if br.width() >= 1e-12 => x = next,
+                            _ => return Ok(shot(&br)),
+                        }
+                        vg = end.z[0];
                         continue;
                     }
-                    _ => return Ok(None),
                 }
+                // Look lower.
+                x = 0.5 * (l + x);
+                continue;
             };
             k = Some(kn);
             vg = e.z[0];
@@ -192,5 +219,21 @@ impl<P: ShotProblem> Fast<'_, P> {
             x = next;
         }
         Ok(shot(&br))
+    }
+
+    /// The shot at the slowest speed in bounds that lands on the target with spin `w`, its
+    /// elevation between `lo` (where that speed lands short) and `hi` (long): the end of the
+    /// landing curve within the speed bounds. `None` if the two do not bracket it.
+    fn slowest_on_target(&mut self, m: Model, w: f64, lo: f64, hi: f64) -> R<Option<Eval>> {
+        let (v, target) = (self.bounds()[0].min, self.p.target());
+        let miss = |s: &mut Self, a: f64| -> R<Option<f64>> {
+            Ok(s.eval(m, [v, a, w])?.map(|e| e.miss(target)))
+        };
+        match (miss(self, lo)?, miss(self, hi)?) {
+            (Some(flo), Some(fhi)) if flo < 0.0 && fhi > 0.0 => {
+                self.regula_falsi(m, lo, flo, hi, fhi, ([v, 0.0, w], 1))
+            }
+            _ => Ok(None),
+        }
     }
 }

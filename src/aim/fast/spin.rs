@@ -166,7 +166,12 @@ impl<P: ShotProblem> Fast<'_, P> {
         best: &mut Option<Point>,
     ) -> R<Option<Point>> {
         let step = if w + DW <= piece.max { DW } else { -DW };
-        if let Some(&(_, _, p)) = self.cache.iter().find(|c| c.0 == w && c.1 == step) {
+        // A spin without a frontier has none whichever way its slope would be taken.
+        if let Some(&(_, _, p)) = self
+            .cache
+            .iter()
+            .find(|c| c.0 == w && (c.1 == step || c.2.is_none()))
+        {
             return Ok(p);
         }
         let p = self.sloped_uncached(w, step, best)?;
