@@ -18,6 +18,8 @@ pub struct Simulation {
     dirty: bool,
     /// The last prediction's path.
     path: Vec<f32>,
+    /// A prediction's points and events, kept for the next (no allocation per call).
+    scratch: (Vec<glam::DVec3>, Vec<sim::Event>),
 }
 
 fn options(region: f64) -> Result<LaunchOptions, Failure> {
@@ -73,6 +75,7 @@ impl Simulation {
             ids: Vec::new(),
             dirty: true,
             path: Vec::new(),
+            scratch: (Vec::new(), Vec::new()),
         })
     }
 
@@ -263,7 +266,9 @@ impl Simulation {
     /// play) or `horizon` s, into the path buffer (`pathPtr`): `[x, y, z, …]` (m). Returns
     /// the number of points.
     pub fn predict(&mut self, id: u32, bounces: u32, horizon: f64) -> Result<usize, Failure> {
-        let (points, _) = self.inner.predict(BallId(id), bounces, horizon)?;
+        let (points, events) = &mut self.scratch;
+        self.inner
+            .predict_into(BallId(id), bounces, horizon, points, events)?;
         self.path.clear();
         self.path.extend(
             points
@@ -314,6 +319,7 @@ impl Simulation {
             ids: Vec::new(),
             dirty: true,
             path: Vec::new(),
+            scratch: (Vec::new(), Vec::new()),
         })
     }
 

@@ -358,49 +358,39 @@ impl Simulation {
         let n = slots.len();
         // Four balls at a time (two SIMD vectors on wasm), then two, then one: their
         // whole-step ends.
-        // A ball's step from its whole-step end: most hold no event; the others finish from
-        // there. Balls leaving play are removed after.
-        #[inline(always)]
-        fn settle(
-            b: &mut Slot,
-            end: BallState,
-            (flight, config, t0): (&Flight, &SimConfig, f64),
-            events: &mut Vec<Event>,
-        ) -> bool {
-            match b.step_without_events(end, flight, config, t0, events) {
-                Some(alive) => alive,
-                None => step_with_events(b, flight, config, t0, end, events),
-            }
-        }
-        let ctx = (flight, config, t0);
         let mut i = 0;
-        while i + 4 <= n {
-            let s = &mut slots[i..i + 4];
-            let ends = flight.step_quad([&s[0].state, &s[1].state, &s[2].state, &s[3].state], h);
-            for (j, (b, end)) in s.iter_mut().zip(ends).enumerate() {
-                if !settle(b, end, ctx, events) {
-                    dead.push(i + j);
+        while i < n {
+            let mut ends = [None; 4];
+            let taken = if i + 4 <= n {
+                let s = &slots[i..i + 4];
+                let quad =
+                    flight.step_quad([&s[0].state, &s[1].state, &s[2].state, &s[3].state], h);
+                ends = quad.map(Some);
+                4
+            } else if i + 2 <= n {
+                let (a, b) = flight.step_pair(&slots[i].state, &slots[i + 1].state, h);
+                (ends[0], ends[1]) = (Some(a), Some(b));
+                2
+            } else {
+                let i_ = flight.config().integrator;
+                ends[0] = Some(i_.step(flight.forces(), &slots[i].state, h));
+                1
+            };
+            // Most steps hold no event; the others finish from the whole-step end. Balls
+            // leaving play are removed after.
+            for (j, end) in ends.into_iter().take(taken).enumerate() {
+                let Some(end) = end else { continue };
+                let k = i + j;
+                let b = &mut slots[k];
+                let alive = match b.step_without_events(end, flight, config, t0, events) {
+                    Some(alive) => alive,
+                    None => step_with_events(b, flight, config, t0, end, events),
+                };
+                if !alive {
+                    dead.push(k);
                 }
             }
-            i += 4;
-        }
-        if i + 2 <= n {
-            let (a, b) = flight.step_pair(&slots[i].state, &slots[i + 1].state, h);
-            for (j, end) in [a, b].into_iter().enumerate() {
-                if !settle(&mut slots[i + j], end, ctx, events) {
-                    dead.push(i + j);
-                }
-            }
-            i += 2;
-        }
-        if i < n {
-            let end = flight
-                .config()
-                .integrator
-                .step(flight.forces(), &slots[i].state, h);
-            if !settle(&mut slots[i], end, ctx, events) {
-                dead.push(i);
-            }
+            i += taken;
         }
         self.balls.remove_positions(dead);
         self.steps += 1;
@@ -408,53 +398,86 @@ impl Simulation {
 
     /// Predicts ball `id`'s path without changing the simulation: its centre at every
     /// internal step (and at each contact) from its last internal state until its
-    /// `bounces`-th bounce (0: until it leaves play), `horizon` seconds have passed, or it
-    /// leaves play. Returns the points and the events on the way.
+    /// `bounces`-th bounce, where the path ends (0: until it leaves play), `horizon` seconds
+    /// have passed, or it leaves play. Returns the points and the events on the way.
     pub fn predict(
         &self,
         id: BallId,
         bounces: u32,
         horizon: f64,
     ) -> Result<(Vec<glam::DVec3>, Vec<Event>)> {
+        let (mut points, mut events) = (Vec::new(), Vec::new());
+        self.predict_into(id, bounces, horizon, &mut points, &mut events)?;
+        Ok((points, events))
+    }
+
+    /// [`Simulation::predict`] into `points` and `events` (cleared first): no allocation once
+    /// they have grown to the path's size.
+    pub fn predict_into(
+        &self,
+        id: BallId,
+        bounces: u32,
+        horizon: f64,
+        points: &mut Vec<glam::DVec3>,
+        events: &mut Vec<Event>,
+    ) -> Result<()> {
         non_negative("horizon", horizon)?;
+        points.clear();
+        events.clear();
         let mut b = self.slot(id).cloned().ok_or(Error::UnknownId {
             kind: "ball",
             id: id.0,
         })?;
         let h = self.flight.step();
         let flight = &self.flight;
-        let steps = (flight.step_limit() as f64).min(crate::math::ceil(horizon / h)) as usize;
-        let mut points = Vec::with_capacity(steps.min(4096) + 2);
+        // The path ends at the `bounces`-th bounce: the step holding it stops there, as a
+        // step does at the simulation's own last bounce (that event is not the real ball's).
+        let mut config = self.config;
+        let stop = (bounces > 0).then(|| b.bounces.saturating_add(bounces));
+        if let Some(stop) = stop {
+            config.max_bounces = config.max_bounces.min(stop);
+        }
         points.push(b.state.pos);
-        let mut events = Vec::new();
-        let mut bounced = 0u32;
         let mut k = 0u32;
         while k < flight.step_limit() && (k as f64) * h < horizon {
             let t0 = self.time() + k as f64 * h;
             let before = events.len();
             // A state that stops being finite ends the prediction there.
-            let Some(alive) = self.step_copy(&mut b, t0, &mut events) else {
+            let Some(alive) = self.step_copy(&config, &mut b, t0, events) else {
                 break;
             };
             for e in &events[before..] {
                 if matches!(e.kind, EventKind::Bounce { .. }) {
                     points.push(e.point + glam::DVec3::Y * flight.radius());
-                    bounced += 1;
                 }
             }
-            points.push(b.state.pos);
             k += 1;
-            if !alive || (bounces > 0 && bounced >= bounces) {
+            if stop.is_some_and(|s| b.bounces >= s) {
+                // Ended at the bounce (its point is the last); the real ball plays on.
+                if b.bounces < self.config.max_bounces {
+                    events.pop();
+                }
+                break;
+            }
+            points.push(b.state.pos);
+            if !alive {
                 break;
             }
         }
-        Ok((points, events))
+        Ok(())
     }
 
-    /// One internal step from `t0` of `b`, a copy of a ball (predictions), its events pushed
-    /// onto `events`: whether it is still in play; `None` if its state stopped being finite.
-    fn step_copy(&self, b: &mut Slot, t0: f64, events: &mut Vec<Event>) -> Option<bool> {
-        let (flight, config) = (&self.flight, &self.config);
+    /// One internal step from `t0` of `b`, a copy of a ball (predictions), under `config`,
+    /// its events pushed onto `events`: whether it is still in play; `None` if its state
+    /// stopped being finite.
+    fn step_copy(
+        &self,
+        config: &SimConfig,
+        b: &mut Slot,
+        t0: f64,
+        events: &mut Vec<Event>,
+    ) -> Option<bool> {
+        let flight = &self.flight;
         let end = flight
             .config()
             .integrator

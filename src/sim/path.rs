@@ -101,7 +101,9 @@ impl Simulation {
             let t0 = t_start + k as f64 * h;
             events.clear();
             let bounces = b.bounces;
-            let alive = self.step_copy(&mut b, t0, &mut events).unwrap_or(false);
+            let alive = self
+                .step_copy(&self.config, &mut b, t0, &mut events)
+                .unwrap_or(false);
             let mut n = bounces;
             for e in &events {
                 match e.kind {
