@@ -242,3 +242,46 @@ spin_test! {
         }
     }
 }
+
+spin_test! {
+    /// A prediction is the simulation's own future: every predicted point is, to the bit, a
+    /// state the simulation reaches step by step (or, at a bounce, its contact point), and a
+    /// path to the `n`-th bounce ends at that bounce (over the shots that get there).
+    fn predictions_are_the_simulations_future_to_the_bounce() {
+        let mut checked = 0;
+        for (k, l) in shots().into_iter().enumerate() {
+            let mut sim = Simulation::new(SimConfig::default()).unwrap();
+            let r = sim.flight().radius();
+            let id = sim.launch(l.state(r).unwrap(), LaunchOptions::default()).unwrap();
+            let wanted = 1 + (k % 2) as u32;
+            let (points, events) = sim.predict(id, wanted, 10.0).unwrap();
+            let mut expected = vec![sim.state(id).unwrap().pos];
+            let mut bounces = 0;
+            'run: while let Some(_) = sim.state(id) {
+                sim.tick();
+                for e in sim.events() {
+                    if let EventKind::Bounce { .. } = e.kind {
+                        expected.push(e.point + DVec3::Y * r);
+                        bounces += 1;
+                        if bounces == wanted {
+                            break 'run;
+                        }
+                    }
+                }
+                match sim.state(id) {
+                    Some(s) => expected.push(s.pos),
+                    None => break,
+                }
+            }
+            if bounces < wanted {
+                continue;
+            }
+            checked += 1;
+            assert_eq!(points, expected, "shot {k}");
+            let predicted = events.iter().filter(|e| matches!(e.kind, EventKind::Bounce { .. })).count();
+            assert_eq!(predicted as u32, wanted);
+            assert!(!events.iter().any(|e| matches!(e.kind, EventKind::OutOfPlay { .. })), "shot {k}: the ball plays on");
+        }
+        assert!(checked >= 8, "only {checked} shots reached their bounce");
+    }
+}
