@@ -257,7 +257,7 @@ spin_test! {
             let (points, events) = sim.predict(id, wanted, 10.0).unwrap();
             let mut expected = vec![sim.state(id).unwrap().pos];
             let mut bounces = 0;
-            'run: while let Some(_) = sim.state(id) {
+            'run: while sim.state(id).is_some() {
                 sim.tick();
                 for e in sim.events() {
                     if let EventKind::Bounce { .. } = e.kind {
