@@ -63,9 +63,12 @@ spin_test! {
 /// 0x1db1f0a5920dcf12 0x9beac6e6e62091fe natively, was the same before and after).
 /// Retaken when the net solve found the end of the landing curve (the slowest speed on
 /// target) directly instead of bisecting towards it: 3 of the 416 hits moved, their flight
-/// times by at most 6.7e-15 relative; no status changed; 25 571 → 24 939 flights.
-const PLANAR: (u64, u64) = (0xc8e486b7111523a0, 0x8a1d5dace3edb6cd);
-const PLANAR_WASM: (u64, u64) = (0x29dd3c83819ad935, 0x6d2b251ee3fdd461);
+/// times by at most 6.7e-15 relative; no status changed; 25 571 → 24 939 flights. Retaken
+/// when the search model's step went from 1/10 s to 1/5 s: 402 of the 416 hits moved within
+/// the solver's tolerance (flight times by −4.0e-7 to +3.2e-7 relative), no status changed;
+/// 24 939 → 25 071 flights.
+const PLANAR: (u64, u64) = (0x1e0fb9dea9a051c3, 0x4453c00b73da101e);
+const PLANAR_WASM: (u64, u64) = (0x53e4537d98cd34af, 0x6c644d3bbc301abf);
 
 use spinshot::aim::{Range, Status};
 use spinshot::DVec3;

@@ -146,17 +146,17 @@ pub(super) fn p_in(
     // Central differences on the search model at ± one deviation: the slope and the
     // curvature along each error over the spread that matters (a linear model's error over a
     // degree or two of elevation is a few points of probability; this one's is a fraction).
-    // The aimed shot's own exact flight is the centre point (the search model lands within
-    // half a millimetre of it: no measurable bias in the curvature).
-    let base = *eval;
-    // The differences are flown on the aim's search model (RK4 at 1/10 s).
+    // The differences are flown on the aim's search model (RK4 at 1/5 s), their centre too:
+    // the model lands up to 2 cm off the exact flight, which as a centre would bias every
+    // curvature by that much. The exact flight (`y0`) stays the outcome they spread around.
     let model = *problem.search_model();
     // Every difference flight is known before any is flown: the ±σ pairs of each error and
     // the interactions of speed, elevation and topspin (below), flown four at a time.
     const PAIRS: [(usize, usize); 3] = [(0, 1), (0, 3), (1, 3)];
     let h = |k: usize| sd[k].max(STEPS[k]);
     let mut launches = [*aimed; 16];
-    let mut n = 0;
+    // launches[0]: the centre.
+    let mut n = 1;
     for k in (0..5).filter(|&k| sd[k] > 0.0) {
         launches[n] = moved(aimed, k, h(k));
         launches[n + 1] = moved(aimed, k, -h(k));
@@ -178,6 +178,7 @@ pub(super) fn p_in(
         }
     }
     let mut flown = flown[..n].iter();
+    let base = (*flown.next()?)?;
     let mut slope = [[0.0; 5]; 3];
     let mut curve = [[0.0; 5]; 3];
     let origin = aimed.origin;

@@ -549,12 +549,14 @@ impl ShotProblem for FlightProblem {
     }
 }
 
-/// Step of the coarse search model: classic RK4 at 1/10 s, a third of the force evaluations
-/// of the default RK4 at 1/30 s and a sixth of Heun at 1/120 s (40 against 120 and 240 per
-/// simulated second). Its landings differ from Heun at 1/120 s by 0.07–0.41 mm over five
-/// typical shots (`examples/fly` with `--integrator rk4 --dt 0.1`): close enough to search
-/// on, and the polish removes it.
-const COARSE_STEP: f64 = 1.0 / 10.0;
+/// Step of the coarse search model: classic RK4 at 1/5 s, a sixth of the force evaluations
+/// of the default RK4 at 1/30 s (20 against 120 per simulated second), longer than a
+/// configuration may step (it is never simulated, only searched on). Its landings differ
+/// from the default's by at most 2.0 cm and 0.66 ms over a grid of 240 shots up to 60 m/s,
+/// 600 rad/s and 40° (the test below; 1.0 mm at 1/10 s, the step before, 5.3 cm at 1/4 s):
+/// close enough to search on, and the polish on the exact flight removes it. 1/10 s cost
+/// the aim a third more; 1/4 s saved another 9 % in the benchmark for 2.7 times the error.
+const COARSE_STEP: f64 = 1.0 / 5.0;
 
 /// The search model for `exact`: RK4 at [`COARSE_STEP`], unless `exact` is cheaper.
 fn coarse_flight(exact: &Flight) -> Flight {
@@ -563,12 +565,7 @@ fn coarse_flight(exact: &Flight) -> Flight {
     if cfg.integrator.stages() as f64 / cfg.step <= Integrator::Rk4.stages() as f64 / COARSE_STEP {
         return *exact;
     }
-    let coarse = crate::flight::FlightConfig {
-        integrator: Integrator::Rk4,
-        step: COARSE_STEP,
-        ..cfg
-    };
-    coarse.build().unwrap_or(*exact)
+    exact.restepped(Integrator::Rk4, COARSE_STEP)
 }
 
 impl FlightProblem {
@@ -771,5 +768,53 @@ impl FlightProblem {
             net_height: l.net.map(|n| n.point.y - self.net_at(&n, planar).0),
             landing: l.point,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::flight::{FlightConfig, Launch};
+    use glam::DVec3;
+
+    /// The search model lands within 3 cm and 1 ms of the default configuration over a
+    /// grid of serves, drives, lobs and drop shots (speeds 10–60 m/s, elevations −8° to 40°,
+    /// spins −400 to 600 rad/s, sidespin ±150 rad/s).
+    #[test]
+    fn search_model_lands_near_the_default() {
+        let exact = FlightConfig::default().build().unwrap();
+        let coarse = super::coarse_flight(&exact);
+        assert!(coarse.step() > exact.step());
+        let (mut worst_d, mut worst_t, mut n) = (0.0f64, 0.0f64, 0);
+        for &speed in &[10.0, 20.0, 35.0, 60.0] {
+            for &deg in &[-8.0, 0.0, 6.0, 15.0, 40.0] {
+                for &spin in &[-400.0, 0.0, 250.0, 600.0] {
+                    for &sidespin in &[-150.0, 0.0, 150.0] {
+                        let launch = Launch {
+                            origin: DVec3::new(0.5, if deg < 0.0 { 2.8 } else { 1.0 }, -11.9),
+                            speed,
+                            elevation: crate::units::deg_to_rad(deg),
+                            azimuth: 0.05,
+                            spin,
+                            sidespin,
+                        };
+                        let s = launch.state(exact.radius()).unwrap();
+                        let (Some(a), Some(b)) = (
+                            exact.fly_to_ground(&s).unwrap(),
+                            coarse.fly_to_ground(&s).unwrap(),
+                        ) else {
+                            continue;
+                        };
+                        worst_d = worst_d.max((a.point - b.point).length());
+                        worst_t = worst_t.max((a.time - b.time).abs());
+                        n += 1;
+                    }
+                }
+            }
+        }
+        std::eprintln!(
+            "search model vs default over {n} shots: worst {worst_d:.2e} m, {worst_t:.2e} s"
+        );
+        assert!(n >= 200);
+        assert!(worst_d < 0.03 && worst_t < 1e-3, "{worst_d} m, {worst_t} s");
     }
 }

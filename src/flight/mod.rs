@@ -118,17 +118,7 @@ impl FlightConfig {
                 expected: Expected::AtLeastOne,
             });
         }
-        let by_time = crate::math::ceil(self.max_time / self.step);
-        let step_limit = if by_time < self.max_steps as f64 {
-            by_time as u32
-        } else {
-            self.max_steps
-        };
-        Ok(Flight {
-            forces,
-            config: *self,
-            step_limit,
-        })
+        Ok(Flight::of(forces, *self))
     }
 }
 
@@ -141,6 +131,35 @@ pub struct Flight {
 }
 
 impl Flight {
+    /// The flight of a configuration whose physics built `forces` (its step positive and
+    /// finite; internal search models may step longer than a configuration may).
+    fn of(forces: Forces, config: FlightConfig) -> Flight {
+        let by_time = crate::math::ceil(config.max_time / config.step);
+        let step_limit = if by_time < config.max_steps as f64 {
+            by_time as u32
+        } else {
+            config.max_steps
+        };
+        Flight {
+            forces,
+            config,
+            step_limit,
+        }
+    }
+
+    /// This flight's physics under `integrator` at `step` s (positive, finite; not bounded
+    /// by [`FlightConfig::build`]'s 0.1 s): the aim's search model.
+    pub(crate) fn restepped(&self, integrator: Integrator, step: f64) -> Flight {
+        Flight::of(
+            self.forces,
+            FlightConfig {
+                integrator,
+                step,
+                ..self.config
+            },
+        )
+    }
+
     /// The configuration this flight was built from.
     pub fn config(&self) -> &FlightConfig {
         &self.config

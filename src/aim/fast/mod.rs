@@ -3,8 +3,8 @@
 //! **Exact**: the returned shot is a real flight with the simulation's own integrator and
 //! step, on target to a hundredth of the tolerance, clearing the net by the margin.
 //!
-//! **Quick**: it searches on a cheap model of the same physics (RK4 at 1/10 s: a third of
-//! the force evaluations of the default RK4 at 1/30 s, and within half a millimetre of it),
+//! **Quick**: it searches on a cheap model of the same physics (RK4 at 1/5 s: a sixth of
+//! the force evaluations of the default RK4 at 1/30 s, and within 2 cm of it),
 //! then polishes the winner on the exact flight with Newton/secant steps that reuse the
 //! coarse model's derivatives, which takes two or three exact flights.
 //!
