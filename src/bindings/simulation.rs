@@ -264,18 +264,23 @@ impl Simulation {
 
     /// Predicts the future path of a ball, until its `bounces`-th bounce (0: until it leaves
     /// play) or `horizon` s, into the path buffer (`pathPtr`): `[x, y, z, …]` (m). Returns
-    /// the number of points.
-    pub fn predict(&mut self, id: u32, bounces: u32, horizon: f64) -> Result<usize, Failure> {
+    /// the number of points, −1 for a ball not in play (one call, no `has` first).
+    pub fn predict(&mut self, id: u32, bounces: u32, horizon: f64) -> Result<i32, Failure> {
         let (points, events) = &mut self.scratch;
-        self.inner
-            .predict_into(BallId(id), bounces, horizon, points, events)?;
+        match self
+            .inner
+            .predict_into(BallId(id), bounces, horizon, points, events)
+        {
+            Err(crate::error::Error::UnknownId { .. }) => return Ok(-1),
+            r => r?,
+        }
         self.path.clear();
         self.path.extend(
             points
                 .iter()
                 .flat_map(|p| [p.x as f32, p.y as f32, p.z as f32]),
         );
-        Ok(points.len())
+        Ok(points.len() as i32)
     }
 
     /// Address of the path buffer in wasm memory (see `predict`).

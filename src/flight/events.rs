@@ -164,6 +164,18 @@ impl Segment {
         } else {
             self.crossing(Axis::Z, side(z1)).unwrap_or(1.0)
         };
+        // The centre's height over the window stays within `M·(to − from)` of its height at
+        // `from`, `M` the largest |dy/dθ| (the derivative's Bézier control values bound it):
+        // wholly above the cord's reach there, no contact (exactly what the sampling below
+        // would conclude, without it).
+        let c = self.coeffs(Axis::Y);
+        let d = [c[1], c[1] + c[2], c[1] + 2.0 * c[2] + 3.0 * c[3]];
+        let m = d.iter().fold(0.0f64, |a, v| a.max(crate::math::abs(*v)));
+        let y_from = c[0] + from * (c[1] + from * (c[2] + from * c[3]));
+        let axis_top = net.top() - crate::court::Net::CORD_RADIUS;
+        if y_from - m * (to - from) > axis_top + reach + 1e-9 {
+            return None;
+        }
         let g = |th: f64| {
             let p = self.position(th);
             let dy = p.y - axis_y(p.x);

@@ -191,7 +191,7 @@ impl Flight {
     ///
     /// Returns [`Error::NonFiniteState`] (with `time` = `t + h`) if the result is not finite.
     // One shared copy on wasm (every integrator with its force evaluations inlined is large;
-    // the simulation's hot path steps through `step_quad` and `step_pair` instead).
+    // the simulation's hot path steps through `step_quad` instead).
     #[cfg_attr(target_arch = "wasm32", inline(never))]
     #[cfg_attr(not(target_arch = "wasm32"), inline)]
     pub fn segment(&self, s: &BallState, h: f64, t: f64) -> Result<Segment> {

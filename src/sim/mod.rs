@@ -368,8 +368,11 @@ impl Simulation {
                 ends = quad.map(Some);
                 4
             } else if i + 2 <= n {
-                let (a, b) = flight.step_pair(&slots[i].state, &slots[i + 1].state, h);
-                (ends[0], ends[1]) = (Some(a), Some(b));
+                // Two left: a four-ball step with each twice (the same bits; no third copy of
+                // the integrators for one vector in the module).
+                let (a, b) = (&slots[i].state, &slots[i + 1].state);
+                let [ea, eb, _, _] = flight.step_quad([a, b, a, b], h);
+                (ends[0], ends[1]) = (Some(ea), Some(eb));
                 2
             } else {
                 let i_ = flight.config().integrator;

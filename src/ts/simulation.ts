@@ -233,8 +233,8 @@ export class Simulation {
     const i = u32(id, "id");
     const n = u32(bounces, "bounces");
     const h = optNumber(horizon, "horizon", 10);
-    if (!sim.has(i)) return null;
-    return call(() => sim.predict(i, n, h));
+    const points = call(() => sim.predict(i, n, h));
+    return points < 0 ? null : points;
   }
 
   /** A view of the path buffer holding at least `points` points (kept while it stays valid). */
