@@ -205,8 +205,9 @@ export class Simulation {
   }
 
   /**
-   * Future path of a ball, flat [x, y, z, …] (m), until its `bounces`-th bounce (0: until it
-   * leaves play) or `horizon` s (>= 0), as a new Float32Array; null for an unknown id.
+   * Future path of a ball, flat [x, y, z, …] (m): its centre at every internal step until its
+   * `bounces`-th bounce, whose contact point ends the path (0: until it leaves play), or
+   * `horizon` s (>= 0), as a new Float32Array; null for an unknown id.
    */
   predict(id: number, bounces = 1, horizon = 10): Float32Array | null {
     const n = this.#predict(id, bounces, horizon);
