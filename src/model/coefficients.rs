@@ -39,25 +39,29 @@ pub(crate) struct Fit {
     pub d2: f64,
     pub l0: f64,
     pub l1: f64,
+    /// `C_d` at no speed, `d0 + d1^-0.4` (the limit x → 0): computed once, not per
+    /// evaluation.
+    pub rest: f64,
+}
+
+impl Fit {
+    fn new(d0: f64, d1: f64, d2: f64, l0: f64, l1: f64) -> Fit {
+        Fit {
+            d0,
+            d1,
+            d2,
+            l0,
+            l1,
+            rest: d0 + pow_neg_two_fifths(d1),
+        }
+    }
 }
 
 impl AeroModel {
     pub(crate) fn fit(self) -> Fit {
         match self {
-            AeroModel::Cross => Fit {
-                d0: 0.55,
-                d1: 22.5,
-                d2: 4.2,
-                l0: 2.0,
-                l1: 1.0,
-            },
-            AeroModel::Stepanek => Fit {
-                d0: 0.508,
-                d1: 22.503,
-                d2: 4.196,
-                l0: 2.022,
-                l1: 0.981,
-            },
+            AeroModel::Cross => Fit::new(0.55, 22.5, 4.2, 2.0, 1.0),
+            AeroModel::Stepanek => Fit::new(0.508, 22.503, 4.196, 2.022, 0.981),
         }
     }
 
@@ -98,8 +102,8 @@ impl Fit {
         // power applies (lanes without spin or speed compute garbage and are replaced).
         let s25 = s * s * s.sqrt();
         let moving = c(self.d0) + s * pow_neg_two_fifths(c(self.d1) * s25 + c(self.d2));
-        // No speed: the limit x → 0 is d0 + d1^-0.4. No spin: the bracket term is exactly 0.
-        let at_rest = c(self.d0 + pow_neg_two_fifths(self.d1));
+        // No speed: the limit x → 0 (`rest`). No spin: the bracket term is exactly 0.
+        let at_rest = c(self.rest);
         surface_speed.pick_zero(c(self.d0), v.pick_zero(at_rest, moving))
     }
 }
