@@ -66,9 +66,11 @@ spin_test! {
 /// times by at most 6.7e-15 relative; no status changed; 25 571 → 24 939 flights. Retaken
 /// when the search model's step went from 1/10 s to 1/5 s: 402 of the 416 hits moved within
 /// the solver's tolerance (flight times by −4.0e-7 to +3.2e-7 relative), no status changed;
-/// 24 939 → 25 071 flights.
-const PLANAR: (u64, u64) = (0x1e0fb9dea9a051c3, 0x4453c00b73da101e);
-const PLANAR_WASM: (u64, u64) = (0x53e4537d98cd34af, 0x6c644d3bbc301abf);
+/// 24 939 → 25 071 flights. Retaken when the drag law's power dropped its Newton step
+/// (relative error 3.4e-9 instead of 4 ulp): 366 hits moved, flight times by at most 7.3e-11
+/// relative; no status and no flight count changed.
+const PLANAR: (u64, u64) = (0x33fba56bca7cdf0b, 0x6704a9719b1f2f1c);
+const PLANAR_WASM: (u64, u64) = (0xfda8daa06111276c, 0x07a63c2222b84fc1);
 
 use spinshot::aim::{Range, Status};
 use spinshot::DVec3;

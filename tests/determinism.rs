@@ -194,8 +194,10 @@ spin_test! {
 /// then the launch angles' sin and cos by our own code (within 2 ulp of libm's)
 /// (0x73b033e5cf7f1fa3); then the restitution falling with impact speed, the hard court's
 /// friction 0.71, and the net cord's deflection (0x24b0b5e81bdf360d); then the default
-/// configuration RK4 at 1/30 s instead of Heun at 1/120 s (the same 480 ticks: 16 s).
-const GOLDEN: u64 = 0x6634809a369e2106;
+/// configuration RK4 at 1/30 s instead of Heun at 1/120 s (the same 480 ticks: 16 s)
+/// (0x6634809a369e2106); then `q^(-2/5)` by the polynomial guess alone, without the Newton
+/// step (relative error below 3.4e-9 instead of 4 ulp).
+const GOLDEN: u64 = 0xb8bbf16e661984d5;
 
 spin_test! {
     /// Four flights flown together (`fly_to_ground_quad`: one SIMD step for all four on wasm)

@@ -133,8 +133,11 @@ spin_test! {
             let s = launch.state(r).unwrap();
             let a = f.accel(s.vel, s.spin);
             let a_h = a.dot(dir);
-            assert!((a_h - ax).abs() <= 1e-12 * ax.abs().max(1.0), "horizontal {a_h} vs {ax}");
-            assert!((a.y - ay).abs() <= 1e-12 * ay.abs().max(1.0), "vertical {} vs {ay}", a.y);
+            // The model's `q^(-2/5)` is within 3.4e-9 relative of `powf`'s, so its drag
+            // coefficient within 1.2e-9 (the bracket term is at most 0.29 of C_d ≥ 0.55).
+            let drag = 1.2e-9 * kd * speed * speed;
+            assert!((a_h - ax).abs() <= drag + 1e-12 * ax.abs().max(1.0), "horizontal {a_h} vs {ax}");
+            assert!((a.y - ay).abs() <= drag + 1e-12 * ay.abs().max(1.0), "vertical {} vs {ay}", a.y);
             let lateral = DVec3::Y.cross(dir);
             assert!(a.dot(lateral).abs() < 1e-12);
             // Fly it: the lateral offset from the vertical plane stays at rounding level.

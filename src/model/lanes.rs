@@ -84,13 +84,14 @@ impl Lane for f64 {
 /// 1. `q = 2^(5k+j)·f` with `f ∈ [1, 2)`: `q^(−1/5) = 2^(−k)·2^(−j/5)·f^(−1/5)`;
 /// 2. `f^(−1/5)` by a degree-9 polynomial in `f − 1.5` (a Chebyshev fit, relative error
 ///    below 1.7e-9 on `[1, 2]`), evaluated by Estrin's scheme (short dependency chains);
-/// 3. one Newton step for `y⁻⁵ = q` without division, `y ← (y/5)·(6 − q·y⁵)`, which takes
-///    the relative error to three times its square: 1.7e-9 → 9e-18, below rounding;
-/// 4. `q^(−2/5) = y²`.
+/// 3. `q^(−2/5) = y²`.
 ///
-/// Within 4 ulp of `q^(−2/5)` from 1 to 1e300 (tested on 400 000 points against libm's
-/// `pow`, corrected for its exponent: the `f64` nearest −0.4 is −0.4000000000000000222, a
-/// drift of up to 70 ulp at 1e300), and several times faster than `pow`.
+/// Relative error below 3.4e-9 from 1 to 1e300 (the tests below: a grid over the whole
+/// reduced range and 400 000 points against libm's `pow`): in the drag coefficient, below
+/// 1e-9, a millionth of what the RK4 step itself leaves (2.7 µm over a rally shot against
+/// SciPy). A Newton step used to take it to 4 ulp; it was a sixth of the chain of dependent
+/// operations that each force evaluation — and so a prediction, one ball's steps in turn —
+/// waits on.
 #[inline(always)]
 pub(crate) fn pow_neg_two_fifths<L: Lane>(q: L) -> L {
     let (f, scale) = q.split_fifth();
@@ -104,8 +105,6 @@ pub(crate) fn pow_neg_two_fifths<L: Lane>(q: L) -> L {
             + t2 * pair(0.004_055_460_972_107_335, -0.002_375_760_781_427_204_4))
         + t4 * t4 * pair(0.001_874_876_608_771_621_6, -0.001_172_400_365_285_241_6);
     let y = p * scale;
-    let y2 = y * y;
-    let y = (y * c(0.2)) * (c(6.0) - q * (y2 * y2 * y));
     y * y
 }
 
@@ -329,10 +328,31 @@ mod simd {
 
 #[cfg(test)]
 mod tests {
-    /// The specialised power of the drag law is within 4 ulp of `q^(-2/5)` from 1 to 1e300
-    /// (the model uses q ≥ 4.2), densely near the range play uses (4 to 200). Reference:
-    /// libm's `pow(q, -0.4)` times `q^(0.4 - 0.4f64) ≈ 1 + 2.22e-17·ln q`, which removes
-    /// the error of the exponent's binary rounding.
+    /// `q^(-2/5)` exactly enough, for the reference: libm's `pow(q, -0.4)` times
+    /// `q^(0.4 - 0.4f64) ≈ 1 + 2.22e-17·ln q`, which removes the error of the exponent's binary
+    /// rounding (the `f64` nearest −0.4 is −0.4000000000000000222).
+    fn reference(q: f64) -> f64 {
+        let drift = -2.220_446_049_250_313e-17;
+        libm::pow(q, -0.4) * (1.0 - drift * libm::log(q))
+    }
+
+    /// Over the whole reduced range: `q = f ∈ [1, 2)` on a grid of 2^20 points (every other
+    /// `q` is one of these times an exactly rounded power, so this bounds them all). Between
+    /// grid points (9.5e-7 apart) the error cannot exceed the grid's worst by more than 2e-13:
+    /// it is the tail of a Chebyshev series decaying by 5.8 a term (the singularity at
+    /// `f = 0`), whose slope is below 4.3e-7 (Markov's `k²` on each term).
+    #[test]
+    fn drag_power_error_bound_over_the_reduced_range() {
+        let n = 1u32 << 20;
+        let worst = (0..n)
+            .map(|k| 1.0 + k as f64 / n as f64)
+            .map(|q| crate::math::abs(super::pow_neg_two_fifths::<f64>(q) / reference(q) - 1.0))
+            .fold(0.0f64, f64::max);
+        assert!(worst < 3.4e-9 - 2e-13, "worst relative error {worst:e}");
+    }
+
+    /// The same bound from 1 to 1e300 (the model uses q ≥ 4.2), densely near the range play
+    /// uses (4 to 200).
     #[test]
     fn drag_power_matches_pow() {
         // xorshift64*: a fixed, dependency-free sequence.
@@ -351,15 +371,9 @@ mod tests {
                 1 => 4.0 + 196.0 * u,
                 _ => libm::pow(10.0, 300.0 * u),
             };
-            let a = super::pow_neg_two_fifths::<f64>(q);
-            // 0.4 − (0.4 as f64), exactly representable as this f64.
-            let drift = -2.220_446_049_250_313e-17;
-            let b = libm::pow(q, -0.4) * (1.0 - drift * libm::log(q));
+            let (a, b) = (super::pow_neg_two_fifths::<f64>(q), reference(q));
             worst = worst.max(crate::math::abs((a - b) / b));
         }
-        assert!(
-            worst <= 6.0 * f64::EPSILON,
-            "worst relative error {worst:e}"
-        );
+        assert!(worst < 3.4e-9, "worst relative error {worst:e}");
     }
 }
