@@ -79,11 +79,16 @@ export function call<T>(f: () => T, configPrefix = ""): T {
   try {
     return f();
   } catch (e) {
-    if (e instanceof glue.Failure) {
-      const err = failureError(e, configPrefix);
-      e.free();
-      throw err;
-    }
-    throw e;
+    throw thrown(e, configPrefix);
   }
+}
+
+/** What `call` throws for `e`: a `Failure` as an Error (freed), anything else as it is. */
+export function thrown(e: unknown, configPrefix = ""): unknown {
+  if (e instanceof glue.Failure) {
+    const err = failureError(e, configPrefix);
+    e.free();
+    return err;
+  }
+  return e;
 }

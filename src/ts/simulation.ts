@@ -1,6 +1,6 @@
 // The Simulation class: any number of balls over one court, stepped once per animation frame.
 
-import { call } from "./errors.js";
+import { call, thrown } from "./errors.js";
 import { number, numbers, optNumber, u32, typeError } from "./read.js";
 import {
   configRecord, eventObjects, giveRecord, interceptObject, interceptRecord, launchRecord,
@@ -45,7 +45,15 @@ export class Simulation {
    */
   launch(state: BallStateInput, region?: RegionName): number {
     const sim = this.#live();
-    return withRecord(stateRecord(state, "state"), (r) => sim.launch(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], regionCode(region)));
+    // No closures on this path (a launch per landed ball is a game's hot path).
+    const r = stateRecord(state, "state");
+    try {
+      return sim.launch(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], regionCode(region));
+    } catch (e) {
+      throw thrown(e);
+    } finally {
+      giveRecord(r);
+    }
   }
 
   /** Launches a ball from a shot `{ origin, speed, elevation, azimuth?, spin?, sidespin? }`, such as an aim result's `launch`. */
@@ -61,7 +69,14 @@ export class Simulation {
   relaunch(id: number, state: BallStateInput, region?: RegionName): boolean {
     const sim = this.#live();
     const i = u32(id, "id");
-    return withRecord(stateRecord(state, "state"), (r) => sim.relaunch(i, r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], regionCode(region)));
+    const r = stateRecord(state, "state");
+    try {
+      return sim.relaunch(i, r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], regionCode(region));
+    } catch (e) {
+      throw thrown(e);
+    } finally {
+      giveRecord(r);
+    }
   }
 
   /**
