@@ -204,9 +204,11 @@ function prediction() {
   let worst = 0;
   for (let i = 0; i < 3 * (n - 1); i++) worst = Math.max(worst, Math.abs(mine[i] - out[i]));
   if (!(worst < 1e-4)) throw new Error(`the peer's path differs by ${worst} m`);
+  // Short calls: more rounds than elsewhere, each timing both in turn, and the ratio taken
+  // per round (a slow spell of the machine then falls on both sides of one ratio).
   const reps = 2000;
   const rounds = [];
-  for (let r = 0; r < ROUNDS; r++) {
+  for (let r = 0; r < 3 * ROUNDS; r++) {
     let t0 = now();
     for (let i = 0; i < reps; i++) sim.predictInto(id, into, 1, 10);
     const w = ((now() - t0) * 1000) / reps;
@@ -217,7 +219,8 @@ function prediction() {
   }
   sim.free();
   const w = median(rounds.map((x) => x[0])), j = median(rounds.map((x) => x[1]));
-  return { spinshot_us: w, peer_us: j, peer_over_spinshot: j / w, points: mine.length / 3, peer_points: n, max_difference_m: worst };
+  const ratio = median(rounds.map((x) => x[1] / x[0]));
+  return { spinshot_us: w, peer_us: j, peer_over_spinshot: ratio, points: mine.length / 3, peer_points: n, max_difference_m: worst };
 }
 
 // --- intercept: a drive, met about 1 s after the shot ------------------------------------------
@@ -321,7 +324,7 @@ console.log("relaunching 2 % of 10 000 balls per frame (remove + launch, inside 
 console.table([churn]);
 console.log("events() at 10 000 balls:");
 console.table([events]);
-console.log("path prediction to the first bounce (predictInto(id, out, 1) vs the peer's predictPath, both into a preallocated output):");
+console.log("path prediction to the first bounce (predictInto(id, out, 1) vs the peer's predictPath, both into a preallocated output; medians of 9 rounds, the ratio per round):");
 console.table([predict]);
 console.log("intercept (a drive met after its bounce, about 1 s out):");
 console.table([intercepts]);
