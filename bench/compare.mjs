@@ -4,7 +4,8 @@
 // each DIR a copy of the package's `dist/` and `pkg/` (e.g. `cp -r dist pkg /tmp/a`). Prints
 // per build: the `fast` median over bench/requests.json and with `pIn` (best of 15 runs of
 // each request, interleaved request by request), `planShot` over the benchmark's 64
-// candidates (best of 5) and the 10 000-ball mean frame (best of 6 × 30 frames).
+// candidates (best of 5), the 10 000-ball mean frame (best of 6 × 30 frames) and the
+// benchmark's prediction, `predictInto` to the first bounce (best of 30 × 2000 calls).
 import { readFileSync } from "node:fs";
 import path from "node:path";
 import { fileURLToPath, pathToFileURL } from "node:url";
@@ -71,7 +72,20 @@ for (let round = 0; round < 6; round++)
     frames[j] = Math.min(frames[j], (now() - t) / 30);
     sim.free();
   });
+// The benchmark's prediction (predictInto to the first bounce), best of 30 × 2000 calls.
+const state = { position: [0, 1, -11.885], velocity: [0, 4.2, 29.5], spin: [300, 0, 0] };
+const into = new Float32Array(3 * 4000);
+const predicted = libs.map(() => Infinity);
+for (let round = 0; round < 30; round++)
+  libs.forEach((lib, j) => {
+    const sim = new lib.Simulation();
+    const id = sim.launch(state);
+    const t = now();
+    for (let k = 0; k < 2000; k++) sim.predictInto(id, into, 1, 10);
+    predicted[j] = Math.min(predicted[j], ((now() - t) * 1000) / 2000);
+    sim.free();
+  });
 dirs.forEach((d, j) => {
   const [a, b] = [median(best[j][0]), median(best[j][1])];
-  console.log(`${d}: fast ${a.toFixed(4)} ms, with pIn ${b.toFixed(4)} ms (+${((b / a - 1) * 100).toFixed(1)} %), planShot ${plans[j].toFixed(1)} ms, 10 000-ball frame ${frames[j].toFixed(3)} ms`);
+  console.log(`${d}: fast ${a.toFixed(4)} ms, with pIn ${b.toFixed(4)} ms (+${((b / a - 1) * 100).toFixed(1)} %), planShot ${plans[j].toFixed(1)} ms, 10 000-ball frame ${frames[j].toFixed(3)} ms, predictInto ${predicted[j].toFixed(2)} µs`);
 });
