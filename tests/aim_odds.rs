@@ -5,9 +5,15 @@
 #[macro_use]
 mod common;
 
-use spinshot::aim::{aim, perturb, Odds, Range, Skill, Status};
+use spinshot::aim::{aim, perturb, Odds, Range, Skill};
 use spinshot::court::{Region, ServiceBox, Side};
-use spinshot::sim::{EventKind, LaunchOptions, SimConfig, Simulation};
+use spinshot::sim::SimConfig;
+// The Monte Carlo comparison's (natively only: it flies 300 000 shots).
+#[cfg(not(target_arch = "wasm32"))]
+use spinshot::aim::Status;
+#[cfg(not(target_arch = "wasm32"))]
+use spinshot::sim::{EventKind, LaunchOptions, Simulation};
+#[cfg(not(target_arch = "wasm32"))]
 use std::collections::HashMap;
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -152,3 +158,43 @@ spin_test! {
 
 /// The digest of 1 000 `perturb` draws; the same on every target.
 const PERTURB_DIGEST: u64 = 0xef16335d0add9885;
+
+spin_test! {
+    /// `pIn` is the same number natively and on wasm, where its lattice runs two half-points
+    /// to a SIMD128 vector: a digest of its bits over 24 varied requests with skills (serves
+    /// into boxes, rallies into halves, some with sidespin errors and bounds).
+    fn p_in_is_the_same_on_every_target() {
+        let cfg = SimConfig::default();
+        let mut d = common::Digest::new();
+        let mut counted = 0;
+        for (i, mut req) in common::aim_requests(24, 9).into_iter().enumerate() {
+            let region = if i % 4 == 0 {
+                Region::Service(Side::Far, if req.target.0 > 0.0 { ServiceBox::Deuce } else { ServiceBox::Ad })
+            } else {
+                Region::SinglesHalf(Side::of(req.target.1))
+            };
+            if i % 5 == 2 {
+                req.bounds.sidespin = Range::new(-100.0, 100.0);
+            }
+            let k = i as f64 / 24.0;
+            let skill = Skill {
+                speed: 0.3 + 1.7 * k,
+                elevation: (0.3 + 1.7 * (1.0 - k)).to_radians(),
+                azimuth: (0.3 + k).to_radians(),
+                spin: 5.0 + 35.0 * k,
+                sidespin: if i % 3 == 0 { 5.0 + 25.0 * k } else { 0.0 },
+            };
+            req.odds = Some(Odds { skill, region: region.rect_on(&cfg.court) });
+            let r = aim(&cfg.flight, &cfg.net, &req).unwrap();
+            if let Some(p) = r.p_in {
+                d.add(p);
+                counted += 1;
+            }
+        }
+        assert!(counted >= 20, "only {counted} results carry p_in");
+        assert_eq!(d.0, P_IN_DIGEST, "digest {:#018x}", d.0);
+    }
+}
+
+/// The digest of `pIn` over the requests above; the same on every target.
+const P_IN_DIGEST: u64 = 0x1903aea704e1e514;

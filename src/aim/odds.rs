@@ -20,9 +20,12 @@ use crate::flight::Launch;
 use crate::math;
 use crate::model::lanes::Lane;
 
-/// Points of the lattice rule over the launch errors per `p_in` (a prime).
-pub const SAMPLES: usize = 1021;
-/// Generator of the Korobov lattice `(1, g, g², g³, g⁴) mod SAMPLES`: the `g` with the least
+/// Points of the rank-1 lattice over the launch errors (a prime).
+const LATTICE: usize = 1021;
+/// Samples of the lattice rule per `p_in`: the lattice's points but its origin, which come in
+/// antipodal pairs (the point of `s` and of `LATTICE − s`: errors `ε` and `−ε`).
+pub const SAMPLES: usize = LATTICE - 1;
+/// Generator of the Korobov lattice `(1, g, g², g³, g⁴) mod LATTICE`: the `g` with the least
 /// `P₂` figure of merit for five dimensions at this size (searched over all `g`).
 const KOROBOV: usize = 119;
 
@@ -242,23 +245,22 @@ pub(super) fn p_in(
         rect: odds.region,
         r2: radius * radius,
     };
-    // Two samples at a time (one SIMD128 vector on wasm32), the same operations in the same
-    // order as one at a time: the same count everywhere.
+    // Two half-points at a time (one SIMD128 vector on wasm32; the same operations in the same
+    // order as one at a time: the same count everywhere), each judged at `ε` and at `−ε`.
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
     let rows2 = rows.map(|c| c.map(crate::model::lanes::F64x2::splat));
-    for pair in &features[..SAMPLES / 2] {
+    for entry in features.iter() {
         #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
         {
             use crate::model::lanes::F64x2;
-            good += sample.good(&rows2, pair.map(|f| F64x2::new(f[0], f[1])));
+            good += sample.good(&rows2, entry.map(|f| F64x2::new(f[0], f[1])));
         }
         #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
         {
-            good += sample.good(&rows, pair.map(|f| f[0])) + sample.good(&rows, pair.map(|f| f[1]));
+            good +=
+                sample.good(&rows, entry.map(|f| f[0])) + sample.good(&rows, entry.map(|f| f[1]));
         }
     }
-    // SAMPLES is odd: the last one alone.
-    good += sample.good(&rows, features[SAMPLES / 2].map(|f| f[0]));
     Some(good as f64 / SAMPLES as f64)
 }
 
@@ -273,19 +275,33 @@ struct Sample {
 }
 
 impl Sample {
-    /// How many of the samples with features `f` (one per lane; see [`features`]) clear the
-    /// cord and land in the region.
+    /// How many of the samples at the half-points with features `f` (one per lane; see
+    /// [`features`]) and at their antipodes clear the cord and land in the region. The
+    /// antipode's errors are `−ε`: its odd (linear) terms change sign, its even ones
+    /// (squares, products) do not, so both come from one set of dot products.
     #[inline(always)]
     fn good<L: Judge>(&self, rows: &[[L; 13]; 3], f: [L; 13]) -> usize {
-        let v = values(rows, &f);
+        let parts = rows.map(|c| parts(&c, &f));
+        let c = L::splat;
+        // The azimuth's turn, and its antipode's (sin is odd, cos even: exactly).
+        let turn = (self.turn > 0.0).then(|| small_sin_cos(c(self.turn) * f[2]));
+        let flip = turn.map(|(sin, cos)| (sin * c(-1.0), cos));
+        self.judge(parts.map(|(odd, even)| even + odd), turn)
+            + self.judge(parts.map(|(odd, even)| even - odd), flip)
+    }
+
+    /// How many of the samples whose rows have the values `v` (landing `x`, `z`, clearance;
+    /// less the aimed shot's) and whose azimuth error turns the shot by `turn` (its sine and
+    /// cosine) clear the cord and land in the region.
+    #[inline(always)]
+    fn judge<L: Judge>(&self, v: [L; 3], turn: Option<(L, L)>) -> usize {
         let c = L::splat;
         let (mut x, mut z) = (c(self.y0[0]) + v[0], c(self.y0[1]) + v[1]);
         // The azimuth turns the whole shot about the vertical through the contact (exactly so
         // in still air): the landing's other deviations turn with it, which couples the
         // azimuth with every error that changes the length (a longer shot turned further
         // aside lands wider). Its row terms are the clearance's only.
-        if self.turn > 0.0 {
-            let (sin, cos) = small_sin_cos(c(self.turn) * f[2]);
+        if let Some((sin, cos)) = turn {
             let (dx, dz) = (x - c(self.origin[0]), z - c(self.origin[1]));
             x = c(self.origin[0]) + dx * cos + dz * sin;
             z = c(self.origin[1]) - dx * sin + dz * cos;
@@ -343,25 +359,26 @@ impl Judge for crate::model::lanes::F64x2 {
     }
 }
 
-/// The three rows' values (landing `x`, `z`, clearance; less the aimed shot's) at a sample
-/// with features `f`: each a dot product of its coefficients (slopes, half-curvatures,
-/// interactions) with the features, summed as a tree (independent partial sums instead of
-/// one long chain).
+/// One row's value at a half-point with features `f`, in its odd part (the linear terms) and
+/// its even part (half-curvatures and interactions): each a dot product of the row's
+/// coefficients with the features, summed as a tree (independent partial sums instead of one
+/// long chain).
 #[inline(always)]
-fn values<L: Lane>(rows: &[[L; 13]; 3], f: &[L; 13]) -> [L; 3] {
-    rows.map(|c| {
-        let s0 = c[0] * f[0] + c[1] * f[1] + (c[2] * f[2] + c[3] * f[3]);
-        let s1 = c[4] * f[4] + c[5] * f[5] + (c[6] * f[6] + c[7] * f[7]);
-        let s2 = c[8] * f[8] + c[9] * f[9] + (c[10] * f[10] + c[11] * f[11]);
-        s0 + s1 + (s2 + c[12] * f[12])
-    })
+fn parts<L: Lane>(c: &[L; 13], f: &[L; 13]) -> (L, L) {
+    let odd = (c[0] * f[0] + c[1] * f[1]) + (c[2] * f[2] + c[3] * f[3]) + c[4] * f[4];
+    let even = (c[5] * f[5] + c[6] * f[6])
+        + (c[7] * f[7] + c[8] * f[8])
+        + ((c[9] * f[9] + c[10] * f[10]) + (c[11] * f[11] + c[12] * f[12]));
+    (odd, even)
 }
 
-/// The thirteen features of every lattice point — its standardised errors `ε₀ … ε₄` (normal
-/// quantiles at the point's coordinates, shifted to the cell's middle), their squares and the
-/// products `ε₀ε₁, ε₀ε₃, ε₁ε₃` — two points to an entry, as a SIMD128 vector loads them:
-/// entry `p` holds points `2p` and `2p + 1` lane by lane (the last entry the last point twice).
-type Features = [[[f64; 2]; 13]; SAMPLES / 2 + 1];
+/// The thirteen features of every half-point of the lattice — the points `s = 1 … 510`, whose
+/// antipodes `LATTICE − s` are the other half — its standardised errors `ε₀ … ε₄` (normal
+/// quantiles at the point's coordinates `(s·gᵏ mod LATTICE)/LATTICE`, never 0 or 1: the
+/// lattice is prime and the origin left out), their squares and the products
+/// `ε₀ε₁, ε₀ε₃, ε₁ε₃` — two half-points to an entry, as a SIMD128 vector loads them: entry
+/// `p` holds half-points `2p + 1` and `2p + 2` lane by lane.
+type Features = [[[f64; 2]; 13]; SAMPLES / 4];
 
 /// The lattice's [`Features`]: they depend on the lattice alone, so they are computed once
 /// per process (half a `p_in`'s lattice work otherwise) and kept; a call that finds another
@@ -373,18 +390,19 @@ fn features() -> Table {
         // written again.
         return Table::Shared(unsafe { &*CACHE.table.get() });
     }
-    let mut q = [0.0; SAMPLES];
-    for j in 0..SAMPLES / 2 {
-        q[j] = inverse_normal((j as f64 + 0.5) / SAMPLES as f64);
-        q[SAMPLES - 1 - j] = -q[j];
+    // q[i] = Φ⁻¹(i / LATTICE), antisymmetric exactly (q[LATTICE − i] = −q[i]).
+    let mut q = [0.0; LATTICE];
+    for i in 1..=LATTICE / 2 {
+        q[i] = inverse_normal(i as f64 / LATTICE as f64);
+        q[LATTICE - i] = -q[i];
     }
     let mut gen = [1usize; 5];
     for k in 1..5 {
-        gen[k] = gen[k - 1] * KOROBOV % SAMPLES;
+        gen[k] = gen[k - 1] * KOROBOV % LATTICE;
     }
-    let mut table = alloc::boxed::Box::new([[[0.0; 2]; 13]; SAMPLES / 2 + 1]);
-    for s in 0..SAMPLES + 1 {
-        let e: [f64; 5] = core::array::from_fn(|k| q[s.min(SAMPLES - 1) * gen[k] % SAMPLES]);
+    let mut table = alloc::boxed::Box::new([[[0.0; 2]; 13]; SAMPLES / 4]);
+    for h in 0..SAMPLES / 2 {
+        let e: [f64; 5] = core::array::from_fn(|k| q[(h + 1) * gen[k] % LATTICE]);
         let f = [
             e[0],
             e[1],
@@ -401,7 +419,7 @@ fn features() -> Table {
             e[1] * e[3],
         ];
         for (k, x) in f.into_iter().enumerate() {
-            table[s / 2][k][s % 2] = x;
+            table[h / 2][k][h % 2] = x;
         }
     }
     if CACHE
@@ -449,7 +467,7 @@ unsafe impl Sync for Cache {}
 
 static CACHE: Cache = Cache {
     state: core::sync::atomic::AtomicU8::new(EMPTY),
-    table: core::cell::UnsafeCell::new([[[0.0; 2]; 13]; SAMPLES / 2 + 1]),
+    table: core::cell::UnsafeCell::new([[[0.0; 2]; 13]; SAMPLES / 4]),
 };
 
 /// `(sin x, cos x)` by their Taylor series to x⁹ and x⁸ (within 1e-6 for |x| ≤ 1: the turns of an
