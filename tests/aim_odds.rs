@@ -197,4 +197,4 @@ spin_test! {
 }
 
 /// The digest of `pIn` over the requests above; the same on every target.
-const P_IN_DIGEST: u64 = 0x1903aea704e1e514;
+const P_IN_DIGEST: u64 = 0x0fe547caa377bb81;

@@ -29,6 +29,12 @@ pub const SAMPLES: usize = LATTICE - 1;
 /// `P₂` figure of merit for five dimensions at this size (searched over all `g`).
 const KOROBOV: usize = 119;
 
+/// Step of the model the odds' differences are flown on, s: RK4 at 1/3 s. The landings move
+/// by centimetres against the exact flight, their differences over a deviation by far less;
+/// against Monte Carlo the worst of 30 requests was 0.96 points at 1/3 s, 1.03 at the aim's
+/// 1/5 s and 0.92 at 1/2 s (`tests/aim_odds.rs`), and `pIn` costs 11 % less than at 1/5 s.
+const DIFFERENCE_STEP: f64 = 1.0 / 3.0;
+
 /// Largest standard deviation of each skill component (speed m/s, angles rad, spins rad/s).
 pub const MAX_SKILL: [f64; 5] = [20.0, 0.5, 0.5, 500.0, 500.0];
 
@@ -149,10 +155,13 @@ pub(super) fn p_in(
     // Central differences on the search model at ± one deviation: the slope and the
     // curvature along each error over the spread that matters (a linear model's error over a
     // degree or two of elevation is a few points of probability; this one's is a fraction).
-    // The differences are flown on the aim's search model (RK4 at 1/5 s), their centre too:
-    // the model lands up to 2 cm off the exact flight, which as a centre would bias every
-    // curvature by that much. The exact flight (`y0`) stays the outcome they spread around.
-    let model = *problem.search_model();
+    // The differences are flown on a coarse model of the same physics (RK4 at
+    // DIFFERENCE_STEP), their centre too: its offset from the exact flight cancels in the
+    // differences, where as a centre it would bias every curvature. The exact flight (`y0`)
+    // stays the outcome they spread around.
+    let model = problem
+        .search_model()
+        .restepped(crate::flight::Integrator::Rk4, DIFFERENCE_STEP);
     // Every difference flight is known before any is flown: the ±σ pairs of each error and
     // the interactions of speed, elevation and topspin (below), flown four at a time.
     const PAIRS: [(usize, usize); 3] = [(0, 1), (0, 3), (1, 3)];
