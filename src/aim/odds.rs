@@ -152,7 +152,7 @@ pub(super) fn p_in(
         // clear it; count none.
         return Some(0.0);
     };
-    // Central differences on the search model at ± one deviation: the slope and the
+    // Central differences on a coarse model at ± one deviation: the slope and the
     // curvature along each error over the spread that matters (a linear model's error over a
     // degree or two of elevation is a few points of probability; this one's is a fraction).
     // The differences are flown on a coarse model of the same physics (RK4 at

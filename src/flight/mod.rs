@@ -199,7 +199,7 @@ impl Flight {
         Self::checked(s, end, h, t)
     }
 
-    /// The segment from `s` to an `end` already stepped (by [`Flight::step_pair`]).
+    /// The segment from `s` to an `end` already stepped (by [`Flight::step_quad`]).
     pub(crate) fn checked(s: &BallState, end: BallState, h: f64, t: f64) -> Result<Segment> {
         if !end.is_finite() {
             return Err(Error::NonFiniteState { time: t + h });

@@ -356,8 +356,8 @@ impl Simulation {
         dead.clear();
         let slots = self.balls.slots_mut();
         let n = slots.len();
-        // Four balls at a time (two SIMD vectors on wasm), then two, then one: their
-        // whole-step ends.
+        // Four balls at a time (two SIMD vectors on wasm), then the last two (a padded four),
+        // then one: their whole-step ends.
         let mut i = 0;
         while i < n {
             let mut ends = [None; 4];
