@@ -2,7 +2,7 @@
 //! of the launch `(v, α, ω)`, with a hard cap on how many flights may be integrated.
 
 use crate::court::Net;
-use crate::flight::{BallState, Flight, Gate, Launch};
+use crate::flight::{BallState, Flight, Gate, Launch, NetPass};
 use glam::DVec3;
 
 /// A closed interval `[min, max]`.
@@ -67,6 +67,10 @@ pub struct Eval {
     /// Landing point on the court, m.
     pub landing: DVec3,
 }
+
+/// Where a flight lands and how it clears, as the odds read it: landing `x` and `z` (m) and
+/// [`Eval::clearance`] (m; `None` when it lands before the net).
+pub(crate) type Outcome = [Option<f64>; 3];
 
 impl Eval {
     /// Landing minus target distance, m (`> 0`: long).
@@ -563,6 +567,12 @@ impl ShotProblem for FlightProblem {
 /// the aim a third more; 1/4 s saved another 9 % in the benchmark for 2.7 times the error.
 const COARSE_STEP: f64 = 1.0 / 5.0;
 
+/// Longest time, s, from a net pass to the turned path's crossing that
+/// [`FlightProblem::turned_clearance`] follows by a Taylor expansion. Its error there is of
+/// the order of the acceleration's change over that time (a few m/s³) times `τ³/6`: a
+/// fraction of a millimetre at 0.05 s, where a 25 m/s shot's crossing moves by 1.2 m.
+pub(crate) const MAX_TURN_TIME: f64 = 0.05;
+
 /// The search model for `exact`: RK4 at [`COARSE_STEP`], unless `exact` is cheaper.
 fn coarse_flight(exact: &Flight) -> Flight {
     use crate::flight::Integrator;
@@ -575,7 +585,7 @@ fn coarse_flight(exact: &Flight) -> Flight {
 
 impl FlightProblem {
     /// The net's top and the required centre height where crossing `n` passes the net.
-    fn net_at(&self, n: &crate::flight::NetPass, planar: bool) -> (f64, f64) {
+    fn net_at(&self, n: &NetPass, planar: bool) -> (f64, f64) {
         if planar {
             return (self.net_top, self.net_required);
         }
@@ -584,7 +594,7 @@ impl FlightProblem {
     }
 
     /// [`Eval::clearance`] of a net-plane crossing.
-    fn cord_clearance(&self, n: &crate::flight::NetPass, planar: bool) -> f64 {
+    fn cord_clearance(&self, n: &NetPass, planar: bool) -> f64 {
         let (net_top, net_required) = self.net_at(n, planar);
         if net_top <= 0.0 {
             return n.point.y - net_required;
@@ -638,12 +648,54 @@ impl FlightProblem {
         })
     }
 
-    /// Any launch from the contact point (its own heading and sidespin) with `flight`, its
-    /// clearance taken where it crosses the net.
-    pub(crate) fn fly_any(&self, flight: &Flight, launch: &Launch) -> Option<Eval> {
-        let z = [launch.speed, launch.elevation, launch.spin];
-        let start = launch.state(flight.radius()).ok()?;
-        self.fly_from(flight, &start, z, false)
+    /// The [`Outcome`] of `start` flown on `flight` (from the contact point, on any heading
+    /// and with any spin; its clearance taken where it crosses the net); `None` if it never
+    /// lands.
+    pub(crate) fn outcome(&self, flight: &Flight, start: &BallState) -> Option<Outcome> {
+        let (gates, n) = self.gate_planes();
+        let mut heights = [None; MAX_OBSTACLES];
+        let l = flight
+            .fly_to_ground_through(start, &gates[..n], &mut heights[..n])
+            .ok()??;
+        Some(self.outcome_of(&l, &heights))
+    }
+
+    /// [`FlightProblem::outcome`] for four starts flown together
+    /// ([`Flight::fly_to_ground_quad`]), and the first one's net pass.
+    pub(crate) fn outcomes_quad(
+        &self,
+        flight: &Flight,
+        starts: [&BallState; 4],
+    ) -> ([Option<Outcome>; 4], Option<NetPass>) {
+        let (gates, n) = self.gate_planes();
+        let mut heights = [[None; MAX_OBSTACLES]; 4];
+        let [h0, h1, h2, h3] = &mut heights;
+        let flown = flight.fly_to_ground_quad(
+            starts,
+            &gates[..n],
+            [&mut h0[..n], &mut h1[..n], &mut h2[..n], &mut h3[..n]],
+        );
+        let mut out = [None; 4];
+        for k in 0..4 {
+            if let Ok(Some(l)) = &flown[k] {
+                out[k] = Some(self.outcome_of(l, &heights[k]));
+            }
+        }
+        let pass = match &flown[0] {
+            Ok(Some(l)) => l.net,
+            _ => None,
+        };
+        (out, pass)
+    }
+
+    /// The [`Outcome`] of landing `l`, its obstacle heights `heights`.
+    fn outcome_of(&self, l: &crate::flight::Landing, heights: &[Option<f64>]) -> Outcome {
+        let over = self.over(heights);
+        [
+            Some(l.point.x),
+            Some(l.point.z),
+            self.clearance(l.net.as_ref(), over, false),
+        ]
     }
 
     /// The search model (see [`ShotProblem::fly_coarse`]).
@@ -670,18 +722,6 @@ impl FlightProblem {
                 .ok()??
         };
         Some(self.eval_of(&l, heights, z, planar))
-    }
-
-    /// [`FlightProblem::fly_any`] for four launches, flown together
-    /// ([`Flight::fly_to_ground_quad`]): the same four results.
-    pub(crate) fn fly_any_quad(
-        &self,
-        flight: &Flight,
-        launches: [&Launch; 4],
-    ) -> [Option<Eval>; 4] {
-        let zs = launches.map(|l| [l.speed, l.elevation, l.spin]);
-        let r = flight.radius();
-        self.fly_quad(flight, launches.map(|l| l.state(r).ok()), zs, false)
     }
 
     /// Four shots `zs` from their initial states `starts` (`None`: it cannot start) flown
@@ -717,6 +757,52 @@ impl FlightProblem {
         out
     }
 
+    /// [`Eval::clearance`] (obstacles aside) of the flight with net pass `pass` and spin
+    /// `spin` (rad/s, constant in flight) turned by `turn` (rad) about the vertical through
+    /// the contact point: the flight of the same launch at an azimuth `turn` greater, exactly
+    /// so in still air (the forces are symmetric about the vertical). The turned path is
+    /// followed from the turned pass to its own crossing of the plane by its second-order
+    /// Taylor expansion, its acceleration from `flight`'s forces. `None` if that crossing is
+    /// more than [`MAX_TURN_TIME`] from the pass (the expansion's reach).
+    pub(crate) fn turned_clearance(
+        &self,
+        flight: &Flight,
+        pass: &NetPass,
+        spin: DVec3,
+        turn: f64,
+    ) -> Option<f64> {
+        let (s, c) = crate::math::sin_cos(turn);
+        let turned = |v: DVec3| DVec3::new(v.x * c + v.z * s, v.y, v.z * c - v.x * s);
+        let point = self.origin + turned(pass.point - self.origin);
+        let (vel, spin) = (turned(pass.velocity), turned(spin));
+        let acc = flight.acceleration(&BallState {
+            pos: point,
+            vel,
+            spin,
+        });
+        // The root of z + vz·τ + az·τ²/2 nearest 0: Newton's method from the linear root (two
+        // steps leave an error of order (az·τ/vz)⁴·τ).
+        let mut tau = -point.z / vel.z;
+        for _ in 0..2 {
+            tau -= (point.z + tau * (vel.z + 0.5 * acc.z * tau)) / (vel.z + acc.z * tau);
+        }
+        // (A NaN, from a pass along the plane, fails too.)
+        if crate::math::abs(tau).is_nan() || crate::math::abs(tau) > MAX_TURN_TIME {
+            return None;
+        }
+        let crossing = NetPass {
+            time: pass.time + tau,
+            point: point + vel * tau + acc * (0.5 * tau * tau),
+            velocity: vel + acc * tau,
+        };
+        Some(self.cord_clearance(&crossing, false))
+    }
+
+    /// Whether the request has obstacles besides the net.
+    pub(crate) fn has_obstacles(&self) -> bool {
+        self.gates.iter().any(Option::is_some)
+    }
+
     /// The obstacles' planes, the first `n` of the array.
     fn gate_planes(&self) -> ([Gate; MAX_OBSTACLES], usize) {
         let mut gates = [Gate {
@@ -731,6 +817,25 @@ impl FlightProblem {
         (gates, n)
     }
 
+    /// The lowest pass over an obstacle, beyond what it requires, of a flight that passed
+    /// them at `heights` (m; a gate the ball lands before does not count).
+    fn over(&self, heights: &[Option<f64>]) -> Option<f64> {
+        let mut over: Option<f64> = None;
+        for (g, h) in self.gates.iter().flatten().zip(heights) {
+            if let Some(h) = h {
+                let o = h - g.1;
+                over = Some(over.map_or(o, |m| m.min(o)));
+            }
+        }
+        over
+    }
+
+    /// [`Eval::clearance`] of a flight with net pass `net` and lowest obstacle pass `over`.
+    fn clearance(&self, net: Option<&NetPass>, over: Option<f64>, planar: bool) -> Option<f64> {
+        let c = self.cord_clearance(net?, planar);
+        Some(over.map_or(c, |o| c.min(o)))
+    }
+
     /// The evaluation of landing `l` of the shot `z`, its obstacle heights `heights`.
     fn eval_of(
         &self,
@@ -739,15 +844,7 @@ impl FlightProblem {
         z: [f64; 3],
         planar: bool,
     ) -> Eval {
-        // The lowest pass over an obstacle, beyond what it requires (a gate the ball lands
-        // before does not count).
-        let over = self
-            .gates
-            .iter()
-            .flatten()
-            .zip(heights)
-            .filter_map(|(g, h)| Some(h? - g.1))
-            .reduce(f64::min);
+        let over = self.over(&heights);
         let d = l.point - self.origin;
         let along = d.x * self.heading.x + d.z * self.heading.z;
         let distance = if planar {
@@ -765,10 +862,7 @@ impl FlightProblem {
             z,
             distance,
             time: l.time,
-            clearance: l
-                .net
-                .map(|n| self.cord_clearance(&n, planar))
-                .map(|c| over.map_or(c, |o| c.min(o))),
+            clearance: self.clearance(l.net.as_ref(), over, planar),
             over,
             net_height: l.net.map(|n| n.point.y - self.net_at(&n, planar).0),
             landing: l.point,
@@ -779,7 +873,90 @@ impl FlightProblem {
 #[cfg(test)]
 mod tests {
     use crate::flight::{FlightConfig, Launch};
+    use crate::units::deg_to_rad;
     use glam::DVec3;
+
+    /// [`super::FlightProblem::turned_clearance`] against flying the turned launch on the
+    /// odds' model (RK4 at 1/3 s), over drives, serves, lobs and slices from both sides, in
+    /// still air and in a 6.3 m/s wind, turned 0.3° to 3°, per degree of turn: within
+    /// 0.01 mm in still air (where the turn is exact: measured 1.1 µm) and 1 cm in the wind,
+    /// which does not turn with the shot (measured 5.8 mm; the odds' rotation of the landing
+    /// makes the same approximation).
+    #[test]
+    fn a_turned_pass_clears_as_the_turned_flight() {
+        let (mut worst_still, mut worst_wind, mut n) = (0.0f64, 0.0f64, 0);
+        for wind in [DVec3::ZERO, DVec3::new(6.0, 0.0, -2.0)] {
+            let mut cfg = FlightConfig::default();
+            cfg.physics.wind = wind;
+            let exact = cfg.build().unwrap();
+            let model = exact.restepped(crate::flight::Integrator::Rk4, 1.0 / 3.0);
+            for &(x, y, speed, deg, spin, sidespin) in &[
+                (0.5, 1.0, 30.0, 6.0, 300.0, 0.0),
+                (-3.0, 0.9, 25.0, 8.0, 150.0, 40.0),
+                (-0.5, 2.7, 45.0, -4.0, 100.0, 0.0),
+                (2.0, 1.1, 18.0, 25.0, -80.0, -60.0),
+                (3.5, 0.8, 20.0, 10.0, -150.0, 0.0),
+            ] {
+                for &az in &[-0.15, 0.0, 0.12] {
+                    let launch = Launch {
+                        origin: DVec3::new(x, y, -11.885),
+                        speed,
+                        elevation: deg_to_rad(deg),
+                        azimuth: az,
+                        spin,
+                        sidespin,
+                    };
+                    let problem = super::FlightProblem::curved(
+                        exact,
+                        launch.origin,
+                        (0.0, 8.0),
+                        [crate::aim::Range::new(0.0, 80.0); 3],
+                        &crate::court::Net::default(),
+                        0.0,
+                        az,
+                        sidespin,
+                    );
+                    let fly = |l: &Launch| {
+                        let s = l.state(model.radius()).unwrap();
+                        let (e, p) = problem.outcomes_quad(&model, [&s, &s, &s, &s]);
+                        Some((e[0]?[2]?, p?))
+                    };
+                    let Some((_, pass)) = fly(&launch) else {
+                        continue;
+                    };
+                    let spin = launch.state(model.radius()).unwrap().spin;
+                    for turn_deg in [-3.0, -1.0, -0.3, 0.3, 1.0, 3.0] {
+                        let turn = deg_to_rad(turn_deg);
+                        let turned = Launch {
+                            azimuth: az + turn,
+                            ..launch
+                        };
+                        let Some((flown, _)) = fly(&turned) else {
+                            continue;
+                        };
+                        let got = problem
+                            .turned_clearance(&model, &pass, spin, turn)
+                            .expect("within reach");
+                        let worst = if wind == DVec3::ZERO {
+                            &mut worst_still
+                        } else {
+                            &mut worst_wind
+                        };
+                        *worst = worst.max((got - flown).abs() / turn_deg.abs());
+                        n += 1;
+                    }
+                }
+            }
+        }
+        std::eprintln!(
+            "turned passes vs turned flights over {n}, per degree: worst {worst_still:.2e} m in still air, {worst_wind:.2e} m in wind"
+        );
+        assert!(n >= 150, "{n}");
+        assert!(
+            worst_still < 1e-5 && worst_wind < 1e-2,
+            "{worst_still} {worst_wind}"
+        );
+    }
 
     /// The search model lands within 3 cm and 1 ms of the default configuration over a
     /// grid of serves, drives, lobs and drop shots (speeds 10–60 m/s, elevations −8° to 40°,
@@ -797,7 +974,7 @@ mod tests {
                         let launch = Launch {
                             origin: DVec3::new(0.5, if deg < 0.0 { 2.8 } else { 1.0 }, -11.9),
                             speed,
-                            elevation: crate::units::deg_to_rad(deg),
+                            elevation: deg_to_rad(deg),
                             azimuth: 0.05,
                             spin,
                             sidespin,

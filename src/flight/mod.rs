@@ -160,6 +160,13 @@ impl Flight {
         )
     }
 
+    /// The acceleration (m/s²) in state `s`: [`Forces::accel`] through the shared scalar
+    /// step (an Euler step of 1 s, less the velocity: within rounding of the velocity, a few
+    /// 1e-15 m/s²), which on wasm keeps a second copy of the force law out of the module.
+    pub(crate) fn acceleration(&self, s: &BallState) -> glam::DVec3 {
+        Integrator::Euler.step(&self.forces, s, 1.0).vel - s.vel
+    }
+
     /// The configuration this flight was built from.
     pub fn config(&self) -> &FlightConfig {
         &self.config

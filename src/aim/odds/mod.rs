@@ -15,6 +15,8 @@
 
 use super::problem::{Eval, FlightProblem};
 use crate::court::Rect;
+use crate::flight::BallState;
+use glam::DVec3;
 
 mod lattice;
 use crate::error::Result;
@@ -116,6 +118,61 @@ fn moved(l: &Launch, k: usize, d: f64) -> Launch {
     l
 }
 
+/// The aimed launch taken apart, so that the states of the launches moved from it by the
+/// differences need no trigonometry or checks each: an elevation or azimuth moved by `±h`
+/// turns by angle addition with `h`'s sine and cosine, computed once.
+struct Spread {
+    origin: DVec3,
+    speed: f64,
+    spin: f64,
+    sidespin: f64,
+    /// Sine and cosine of the elevation and of the azimuth.
+    angles: [(f64, f64); 2],
+    /// Sine and cosine of the elevation's and the azimuth's moves.
+    moves: [(f64, f64); 2],
+}
+
+impl Spread {
+    /// `aimed`, its elevation and azimuth to be moved by `moves` (rad).
+    fn of(aimed: &Launch, moves: [f64; 2]) -> Spread {
+        Spread {
+            origin: aimed.origin,
+            speed: aimed.speed,
+            spin: aimed.spin,
+            sidespin: aimed.sidespin,
+            angles: [aimed.elevation, aimed.azimuth].map(math::sin_cos),
+            moves: moves.map(math::sin_cos),
+        }
+    }
+
+    /// The initial state (as [`Launch::state`] computes it) of the launch moved by
+    /// `signs[k]·hs[k]` in speed (m/s, the speed kept `>= 0`), elevation, azimuth (`hs`
+    /// there the moves this was built with), topspin and sidespin (rad/s).
+    fn state(&self, signs: &[i8; 5], hs: &[f64; 5]) -> BallState {
+        let [(se, ce), (sa, ca)] = self.angles;
+        // sin(x ± m) = sin x cos m ± cos x sin m, cos(x ± m) = cos x cos m ∓ sin x sin m.
+        let turn = |(s, c): (f64, f64), i: usize, sign: i8| match sign {
+            0 => (s, c),
+            _ => {
+                let (sm, cm) = self.moves[i];
+                let sm = if sign > 0 { sm } else { -sm };
+                (s * cm + c * sm, c * cm - s * sm)
+            }
+        };
+        let ((se, ce), (sa, ca)) = (turn((se, ce), 0, signs[1]), turn((sa, ca), 1, signs[2]));
+        let by = |k: usize| f64::from(signs[k]) * hs[k];
+        let speed = (self.speed + by(0)).max(0.0);
+        let vel = DVec3::new(sa * ce, se, ca * ce) * speed;
+        // ŷ × heading: the topspin axis.
+        let axis = DVec3::new(ca, 0.0, -sa);
+        BallState {
+            pos: self.origin,
+            vel,
+            spin: axis * (self.spin + by(3)) + DVec3::Y * (self.sidespin + by(4)),
+        }
+    }
+}
+
 /// Landing `x`, `z` and the clearance of the cord (m, beyond touching it) of `e`, or `None`
 /// if it lands before the net.
 fn outcome(e: &Eval, slack: f64) -> Option<[f64; 3]> {
@@ -150,31 +207,43 @@ pub(super) fn p_in(
     let model = problem
         .search_model()
         .restepped(crate::flight::Integrator::Rk4, DIFFERENCE_STEP);
-    // Every difference flight is known before any is flown: the ±σ pairs of each error and
-    // the interactions of speed, elevation and topspin (below), flown four at a time.
+    // The azimuth turns the whole flight about the vertical through the contact (exactly so
+    // in still air): the landing by a rotation (in the lattice), the clearance as the centre
+    // flight's net pass turned (`turned_clearance`), no flights. Obstacles' crossings move
+    // too: with obstacles its ±σ pair is flown.
+    let turn_flown = problem.has_obstacles();
+    let flown_along = |k: usize| sd[k] > 0.0 && (k != 2 || turn_flown);
+    // Every other difference flight is known before any is flown: the ±σ pairs of each error
+    // and the interactions of speed, elevation and topspin (below), flown four at a time,
+    // each a sign per error (`+1`: moved by `+h`).
     const PAIRS: [(usize, usize); 3] = [(0, 1), (0, 3), (1, 3)];
     let h = |k: usize| sd[k].max(STEPS[k]);
-    let mut launches = [*aimed; 16];
-    // launches[0]: the centre.
+    let spread = Spread::of(aimed, [h(1), h(2)]);
+    let mut design = [[0i8; 5]; 16];
+    // design[0]: the centre.
     let mut n = 1;
-    for k in (0..5).filter(|&k| sd[k] > 0.0) {
-        launches[n] = moved(aimed, k, h(k));
-        launches[n + 1] = moved(aimed, k, -h(k));
+    for k in (0..5).filter(|&k| flown_along(k)) {
+        (design[n][k], design[n + 1][k]) = (1, -1);
         n += 2;
     }
     for &(i, j) in PAIRS.iter().filter(|&&(i, j)| sd[i] > 0.0 && sd[j] > 0.0) {
-        launches[n] = moved(&moved(aimed, i, h(i)), j, h(j));
+        (design[n][i], design[n][j]) = (1, 1);
         n += 1;
     }
+    let hs: [f64; 5] = core::array::from_fn(h);
+    let starts: [BallState; 16] = core::array::from_fn(|m| spread.state(&design[m], &hs));
     let mut flown = [None; 16];
+    let mut pass = None;
     for q in (0..n).step_by(4) {
-        let l = &launches;
-        if n - q == 1 {
+        let s = &starts;
+        if n - q == 1 && q > 0 {
             // One left: alone it costs about half of four together.
-            flown[q] = problem.fly_any(&model, &l[q]);
+            flown[q] = problem.outcome(&model, &s[q]);
         } else {
-            let four = problem.fly_any_quad(&model, [&l[q], &l[q + 1], &l[q + 2], &l[q + 3]]);
+            let (four, first) =
+                problem.outcomes_quad(&model, [&s[q], &s[q + 1], &s[q + 2], &s[q + 3]]);
             flown[q..q + 4].copy_from_slice(&four);
+            pass = pass.or(first);
         }
     }
     let mut flown = flown[..n].iter();
@@ -182,22 +251,39 @@ pub(super) fn p_in(
     let mut slope = [[0.0; 5]; 3];
     let mut curve = [[0.0; 5]; 3];
     let origin = aimed.origin;
+    let turned = |d: f64| {
+        let c = problem.turned_clearance(&model, &pass?, starts[0].spin, d)?;
+        Some([None, None, Some(c)])
+    };
     for k in (0..5).filter(|&k| sd[k] > 0.0) {
         let h = h(k);
-        let up = (*flown.next()?)?;
-        let down = (*flown.next()?)?;
-        let rows = |e: &Eval| [Some(e.landing.x), Some(e.landing.z), e.clearance];
-        let (u, d, b) = (rows(&up), rows(&down), rows(&base));
-        // The azimuth moves the landing by a rotation (below), the clearance by a row term.
+        // The state moved by `d` along error `k` alone.
+        let along = |d: f64| {
+            let mut hs = [0.0; 5];
+            hs[k] = d;
+            let at = Spread::of(aimed, [hs[1], hs[2]]);
+            at.state(&[1; 5], &hs)
+        };
+        let (u, d) = if flown_along(k) {
+            ((*flown.next()?)?, (*flown.next()?)?)
+        } else if let (Some(u), Some(d)) = (turned(h), turned(-h)) {
+            (u, d)
+        } else {
+            // The turned crossing is beyond the expansion's reach (a wide spread): flown.
+            let fly = |d: f64| problem.outcome(&model, &along(d));
+            (fly(h)?, fly(-h)?)
+        };
+        // The azimuth moves the landing by a rotation (in the lattice), the clearance by a
+        // row term.
         for row in (if k == 2 { 2 } else { 0 })..3 {
-            if let (Some(u), Some(d), Some(b)) = (u[row], d[row], b[row]) {
+            if let (Some(u), Some(d), Some(b)) = (u[row], d[row], base[row]) {
                 slope[row][k] = (u - d) / (2.0 * h) * sd[k];
                 curve[row][k] = (u - 2.0 * b + d) / (2.0 * h * h) * sd[k] * sd[k];
-            } else if let Some(b) = b[row] {
+            } else if let Some(b) = base[row] {
                 // One side lands before the net plane (no clearance there): the slope at the
                 // aimed shot, by a small step, without curvature.
-                let e = problem.fly_any(&model, &moved(aimed, k, STEPS[k]))?;
-                if let Some(v) = rows(&e)[row] {
+                let e = problem.outcome(&model, &along(STEPS[k]))?;
+                if let Some(v) = e[row] {
                     slope[row][k] = (v - b) / STEPS[k] * sd[k];
                 }
             }
@@ -211,11 +297,9 @@ pub(super) fn p_in(
             continue;
         }
         let (hi, hj) = (h(i), h(j));
-        let e = (*flown.next()?)?;
-        let both = [Some(e.landing.x), Some(e.landing.z), e.clearance];
-        let b = [Some(base.landing.x), Some(base.landing.z), base.clearance];
+        let both = (*flown.next()?)?;
         for row in 0..3 {
-            let (Some(v), Some(o)) = (both[row], b[row]) else {
+            let (Some(v), Some(o)) = (both[row], base[row]) else {
                 continue;
             };
             // f(+i, +j) − f(+i) − f(+j) + f(0), with f(+i) from the row's own model.
