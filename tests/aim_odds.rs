@@ -196,5 +196,6 @@ spin_test! {
     }
 }
 
-/// The digest of `pIn` over the requests above; the same on every target.
-const P_IN_DIGEST: u64 = 0x0fe547caa377bb81;
+/// The digest of `pIn` over the requests above; the same on every target (0x0fe547caa377bb81
+/// while the differences were flown at 1/3 s).
+const P_IN_DIGEST: u64 = 0x4159e7890e330271;

@@ -877,7 +877,7 @@ mod tests {
     use glam::DVec3;
 
     /// [`super::FlightProblem::turned_clearance`] against flying the turned launch on the
-    /// odds' model (RK4 at 1/3 s), over drives, serves, lobs and slices from both sides, in
+    /// odds' model (RK4 at its difference step), over drives, serves, lobs and slices from both sides, in
     /// still air and in a 6.3 m/s wind, turned 0.3° to 3°, per degree of turn: within
     /// 0.01 mm in still air (where the turn is exact: measured 1.1 µm) and 1 cm in the wind,
     /// which does not turn with the shot (measured 5.8 mm; the odds' rotation of the landing
@@ -889,7 +889,10 @@ mod tests {
             let mut cfg = FlightConfig::default();
             cfg.physics.wind = wind;
             let exact = cfg.build().unwrap();
-            let model = exact.restepped(crate::flight::Integrator::Rk4, 1.0 / 3.0);
+            let model = exact.restepped(
+                crate::flight::Integrator::Rk4,
+                crate::aim::odds::DIFFERENCE_STEP,
+            );
             for &(x, y, speed, deg, spin, sidespin) in &[
                 (0.5, 1.0, 30.0, 6.0, 300.0, 0.0),
                 (-3.0, 0.9, 25.0, 8.0, 150.0, 40.0),

@@ -25,11 +25,14 @@ use crate::math;
 
 pub use lattice::SAMPLES;
 
-/// Step of the model the odds' differences are flown on, s: RK4 at 1/3 s. The landings move
-/// by centimetres against the exact flight, their differences over a deviation by far less;
-/// against Monte Carlo the worst of 30 requests was 0.96 points at 1/3 s, 1.03 at the aim's
-/// 1/5 s and 0.92 at 1/2 s (`tests/aim_odds.rs`), and `pIn` costs 11 % less than at 1/5 s.
-const DIFFERENCE_STEP: f64 = 1.0 / 3.0;
+/// Step of the model the odds' differences are flown on, s: RK4 at 1/2 s. Its landings move
+/// by up to a metre against the exact flight (17 cm at 1/3 s, 2 cm at the aim's 1/5 s, over
+/// the search model's grid of 240 shots), their differences over a deviation by far less:
+/// against Monte Carlo the worst of the 30 requests of `tests/aim_odds.rs` is 0.92 points at
+/// 1/2 s, 0.96 at 1/3 s and 1.03 at 1/5 s, and over twice 79 further requests (other seeds)
+/// the mean difference 0.41–0.44 points at 1/2 s and 0.42–0.43 at 1/3 s, the worst 1.86 at
+/// both. `pIn` costs 10 % less than at 1/3 s.
+pub(crate) const DIFFERENCE_STEP: f64 = 1.0 / 2.0;
 
 /// Largest standard deviation of each skill component (speed m/s, angles rad, spins rad/s).
 pub const MAX_SKILL: [f64; 5] = [20.0, 0.5, 0.5, 500.0, 500.0];
