@@ -40,7 +40,7 @@ spin_test! {
         let (flight, net) = (FlightConfig::default(), Net::default());
         let planned = aim_targets(&flight, &net, &req, &targets);
         let cfg = SimConfig::default();
-        let (mut flights, mut alone_flights, mut hits) = (0, 0, 0);
+        let (mut flights, mut alone_flights, mut hits, mut worst) = (0, 0, 0, 0.0f64);
         for (t, p) in targets.iter().zip(&planned) {
             let p = p.as_ref().unwrap();
             let a = aim(&flight, &net, &AimRequest { target: *t, ..req }).unwrap();
@@ -51,7 +51,9 @@ spin_test! {
                 continue;
             }
             hits += 1;
-            // Measured: 1.5e-9 at most.
+            // Measured: 7.6e-8 at most (the polish stops within 1 µm of the target, by
+            // another path from a neighbour's seed than alone).
+            worst = worst.max((p.flight_time - a.flight_time).abs() / a.flight_time);
             assert!((p.flight_time - a.flight_time).abs() <= 1e-7 * a.flight_time, "{t:?}: {} vs {}", p.flight_time, a.flight_time);
             let (landing, clearance) = common::first_bounce(&cfg, &p.launch, 1.0 / 60.0, 600);
             let target = DVec3::new(t.0, 0.0, t.1);
@@ -59,7 +61,7 @@ spin_test! {
             assert!(clearance >= 0.0, "{t:?}");
         }
         assert_eq!(hits, 56);
-        // Measured: 1 954 against 3 713.
+        std::eprintln!("benchmark plan: {flights} flights planned, {alone_flights} alone; times within {worst:.1e} relative");
         assert!(flights * 10 < alone_flights * 6, "{flights} flights planned, {alone_flights} alone");
     }
 }

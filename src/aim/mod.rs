@@ -444,9 +444,21 @@ impl Neighbours {
             .iter()
             .filter(|a| !a.1.is_empty())
             .min_by(|a, b| d2(a.0).total_cmp(&d2(b.0)));
+        // The neighbour's seeds moved for this target: its distance from the contact and the
+        // net's height where the shot at it crosses.
+        let o = req.contact;
+        let reach = |u: (f64, f64)| {
+            let (dx, dz) = (u.0 - o.x, u.1 - o.z);
+            crate::math::sqrt(dx * dx + dz * dz)
+        };
+        let top = |u: (f64, f64)| net.height_at(o.x + (u.0 - o.x) * (-o.z / (u.1 - o.z)));
+        let seeds: alloc::vec::Vec<fast::Seed> = from.map_or(alloc::vec::Vec::new(), |a| {
+            let (shift, lift) = (reach(t) - reach(a.0), top(t) - top(a.0));
+            a.1.iter().map(|s| s.retargeted(shift, lift)).collect()
+        });
         let mut found = alloc::vec::Vec::new();
         let warm = Warm {
-            from: from.map_or(&[][..], |a| &a.1[..]),
+            from: &seeds,
             found: &mut found,
         };
         let r = aim_point_warm(flight, net, req, Some(warm));

@@ -89,6 +89,33 @@ pub struct Seed {
     d: [[f64; 3]; 2],
 }
 
+impl Seed {
+    /// This seed for a target `shift` m farther from the contact whose net is `lift` m
+    /// higher where the shot crosses it (a neighbour's seed for this target): its point moved
+    /// by its partials so that the landing moves by `shift` and the clearance by `lift`
+    /// (Newton's first step on the change of target, which the seeded solves' spin moves
+    /// leave out). Kinks stay: their spin is where they are looked up.
+    pub(crate) fn retargeted(mut self, shift: f64, lift: f64) -> Seed {
+        let d = self.d;
+        let dz = match (self.at, self.kind) {
+            (SeedAt::Frontier, Kind::Net) => {
+                let det = d[0][0] * d[1][1] - d[0][1] * d[1][0];
+                [
+                    (d[1][1] * shift - d[0][1] * lift) / det,
+                    (d[0][0] * lift - d[1][0] * shift) / det,
+                ]
+            }
+            (SeedAt::Frontier, Kind::SpeedMax) => [0.0, shift / d[0][1]],
+            (SeedAt::Frontier, Kind::AlphaMin) | (SeedAt::Top, _) => [shift / d[0][0], 0.0],
+            (SeedAt::Kink, _) => [0.0, 0.0],
+        };
+        if dz[0].is_finite() && dz[1].is_finite() {
+            self.z = [self.z[0] + dz[0], self.z[1] + dz[1]];
+        }
+        self
+    }
+}
+
 /// What a [`Seed`] holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum SeedAt {
