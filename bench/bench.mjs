@@ -313,22 +313,27 @@ const choosing = {
 const ratio = aims[1].aim_median_ms / aims[0].aim_median_ms;
 // What pIn adds, from `fast` with and without it timed in turn on each request (best of 20
 // each): the rows above are measured apart, minutes apart, while the machine's speed drifts.
+// In A B B A order: an aim right after the same request's runs faster (a request with pIn
+// but none computed measured 4 % faster second and 15 % slower first), so each is timed in
+// both places; also the median over requests of the difference of each one's bests.
 function oddsCost(reps) {
-  const [plain, odds] = [[], []];
+  const [plain, odds, added] = [[], [], []];
   for (const r of requests) {
     const best = [Infinity, Infinity];
+    const both = [r, withOdds(r)];
     for (let k = 0; k < reps; k++)
-      [r, withOdds(r)].forEach((req, m) => {
+      for (const m of [0, 1, 1, 0]) {
         const t0 = now();
-        aim(req);
+        aim(both[m]);
         best[m] = Math.min(best[m], now() - t0);
-      });
+      }
     plain.push(best[0]);
     odds.push(best[1]);
+    added.push(best[1] - best[0]);
   }
-  return { plain: median(plain), odds: median(odds) };
+  return { plain: median(plain), odds: median(odds), added: median(added) };
 }
-const odds = oddsCost(20);
+const odds = oddsCost(10);
 const oddsAdded = odds.odds / odds.plain - 1;
 const machine = { node: process.version, cpu: os.cpus()[0]?.model ?? "?", cpus: os.cpus().length, platform: `${os.platform()} ${os.arch()}` };
 
@@ -350,7 +355,7 @@ console.log(`aim over ${requests.length} fixed requests (fast: best of 20 or 10 
 console.table(aims);
 console.log("choosing a shot (planShot over 64 candidates with pIn; the fastest serve into a box, 30 cm in):");
 console.table([choosing]);
-console.log(`nested/fast median ratio: ${ratio.toFixed(1)}; pIn adds ${(100 * oddsAdded).toFixed(0)} % to the fast median (${odds.plain.toFixed(4)} → ${odds.odds.toFixed(4)} ms, timed in turn on each request)`);
+console.log(`nested/fast median ratio: ${ratio.toFixed(1)}; pIn adds ${(100 * oddsAdded).toFixed(0)} % to the fast median (${odds.plain.toFixed(4)} → ${odds.odds.toFixed(4)} ms, timed in turn on each request, A B B A; median added ${(1000 * odds.added).toFixed(1)} µs)`);
 
 const native = existsSync(here("./results-native.json")) ? JSON.parse(readFileSync(here("./results-native.json"), "utf8")) : null;
 const results = {

@@ -2,9 +2,9 @@
 // between runs, so separate `npm run bench` runs cannot rank small differences):
 //   node bench/compare.mjs DIR_A DIR_B [...]
 // each DIR a copy of the package's `dist/` and `pkg/` (e.g. `cp -r dist pkg /tmp/a`). Prints
-// per build: the `fast` median over bench/requests.json and with `pIn` (best of 15 runs of
-// each request, interleaved request by request), `planShot` over the benchmark's 64
-// candidates (best of 5), the 10 000-ball mean frame (best of 6 × 30 frames) and the
+// per build: the `fast` median over bench/requests.json and with `pIn` (best of 15 rounds of
+// each request, interleaved request by request, with and without pIn in A B B A order),
+// `planShot` over the benchmark's 64 candidates (best of 5), the 10 000-ball mean frame (best of 6 × 30 frames) and the
 // benchmark's prediction, `predictInto` to the first bounce (best of 30 × 2000 calls).
 import { readFileSync } from "node:fs";
 import path from "node:path";
@@ -28,10 +28,13 @@ const now = () => performance.now();
 const median = (a) => [...a].sort((x, y) => x - y)[a.length >> 1];
 
 const best = libs.map(() => [requests.map(() => Infinity), requests.map(() => Infinity)]);
+const withSkill = requests.map((r) => ({ ...r, skill }));
 for (let round = 0; round < 15; round++)
   requests.forEach((r, i) =>
     libs.forEach((lib, j) =>
-      [r, { ...r, skill }].forEach((req, m) => {
+      [0, 1, 1, 0].forEach((m) => {
+        // A B B A: an aim right after the same request's runs faster; each is timed in both places.
+        const req = m ? withSkill[i] : r;
         const t = now();
         lib.aim(req);
         best[j][m][i] = Math.min(best[j][m][i], now() - t);

@@ -127,6 +127,54 @@ fn p_in_agrees_with_monte_carlo_within_two_points() {
     );
 }
 
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn p_in_in_a_cross_wind_and_with_wide_azimuth_spreads_agrees_with_monte_carlo() {
+    // Every other request in a 6 m/s wind across the court (the azimuth's pair is flown then:
+    // the wind does not turn with the shot) and every third with an 8° azimuth spread; the
+    // others as in still air with narrow spreads. Measured: worst 1.34 points over 22 (at a
+    // 20° spread, 4.4 points on a cross-court drive in still air: see `odds`).
+    let still = SimConfig::default();
+    let mut windy = still;
+    windy.flight.physics.wind = spinshot::DVec3::new(6.0, 0.0, 0.0);
+    let mut rng = common::Rng(314);
+    let (mut compared, mut worst) = (0, 0.0f64);
+    for (i, mut req) in common::aim_requests(24, 21).into_iter().enumerate() {
+        let cfg = if i % 2 == 0 { windy } else { still };
+        let region = Region::SinglesHalf(Side::of(req.target.1));
+        let wide = i % 3 == 0;
+        let skill = Skill {
+            speed: rng.range(0.3, 2.0),
+            elevation: rng.range(0.3, 2.0).to_radians(),
+            azimuth: if wide { 8f64 } else { rng.range(0.3, 2.0) }.to_radians(),
+            spin: rng.range(5.0, 40.0),
+            sidespin: if i % 4 < 2 { rng.range(5.0, 30.0) } else { 0.0 },
+        };
+        req.bounds.sidespin = Range::new(-100.0, 100.0);
+        req.odds = Some(Odds {
+            skill,
+            region: region.rect_on(&cfg.court),
+        });
+        let r = aim(&cfg.flight, &cfg.net, &req).unwrap();
+        if r.status != Status::Hit {
+            continue;
+        }
+        compared += 1;
+        let p = r.p_in.unwrap();
+        let mc = monte_carlo(&cfg, &r.launch, &skill, region, 10_000);
+        worst = worst.max((p - mc).abs());
+        assert!(
+            (p - mc).abs() <= 0.02,
+            "p_in {p} vs Monte Carlo {mc}: {req:?}"
+        );
+    }
+    eprintln!(
+        "cross winds and wide spreads: {compared} requests, worst difference {:.2} points",
+        100.0 * worst
+    );
+    assert!(compared >= 20, "only {compared} hits");
+}
+
 spin_test! {
     /// `perturb` draws the same executed shot for the same seed natively and on wasm (a digest
     /// of 1 000 draws), never a negative speed, and its errors have the skill's spread.

@@ -648,20 +648,9 @@ impl FlightProblem {
         })
     }
 
-    /// The [`Outcome`] of `start` flown on `flight` (from the contact point, on any heading
-    /// and with any spin; its clearance taken where it crosses the net); `None` if it never
-    /// lands.
-    pub(crate) fn outcome(&self, flight: &Flight, start: &BallState) -> Option<Outcome> {
-        let (gates, n) = self.gate_planes();
-        let mut heights = [None; MAX_OBSTACLES];
-        let l = flight
-            .fly_to_ground_through(start, &gates[..n], &mut heights[..n])
-            .ok()??;
-        Some(self.outcome_of(&l, &heights))
-    }
-
-    /// [`FlightProblem::outcome`] for four starts flown together
-    /// ([`Flight::fly_to_ground_quad`]), and the first one's net pass.
+    /// The [`Outcome`]s of four starts flown together on `flight` ([`Flight::fly_to_ground_quad`];
+    /// from the contact point, on any heading and with any spin, their clearances taken where
+    /// they cross the net; `None` for one that never lands), and the first one's net pass.
     pub(crate) fn outcomes_quad(
         &self,
         flight: &Flight,
@@ -955,6 +944,39 @@ mod tests {
             "turned passes vs turned flights over {n}, per degree: worst {worst_still:.2e} m in still air, {worst_wind:.2e} m in wind"
         );
         assert!(n >= 150, "{n}");
+        // Turned 20°, a cross-court drive's crossing moves by metres: beyond the expansion's
+        // reach (the odds fly such a spread's pair instead).
+        let exact = FlightConfig::default().build().unwrap();
+        let model = exact.restepped(
+            crate::flight::Integrator::Rk4,
+            crate::aim::odds::DIFFERENCE_STEP,
+        );
+        let drive = Launch {
+            origin: DVec3::new(0.2, 0.9, -10.6),
+            speed: 25.0,
+            elevation: deg_to_rad(8.0),
+            azimuth: 0.2,
+            spin: 150.0,
+            sidespin: 0.0,
+        };
+        let problem = super::FlightProblem::curved(
+            exact,
+            drive.origin,
+            (3.3, 4.9),
+            [crate::aim::Range::new(0.0, 80.0); 3],
+            &crate::court::Net::default(),
+            0.0,
+            0.2,
+            0.0,
+        );
+        let s = drive.state(model.radius()).unwrap();
+        let pass = problem.outcomes_quad(&model, [&s; 4]).1.unwrap();
+        assert!(problem
+            .turned_clearance(&model, &pass, s.spin, deg_to_rad(20.0))
+            .is_none());
+        assert!(problem
+            .turned_clearance(&model, &pass, s.spin, deg_to_rad(2.0))
+            .is_some());
         assert!(
             worst_still < 1e-5 && worst_wind < 1e-2,
             "{worst_still} {worst_wind}"

@@ -20,13 +20,16 @@ const AIM_KEYS = [
 ] as const;
 const SKILL_KEYS = ["speed", "elevation", "azimuth", "spin", "sidespin"] as const;
 
+/** `skill.speed` … `skill.sidespin`: built once, not for every aim with a skill. */
+const SKILL_FIELDS = SKILL_KEYS.map((k) => `skill.${k}`);
+
 /** A skill object's standard deviations, in `SKILL_KEYS` order, written into `out` at `at`. */
-export function skillNumbers(v: unknown, field: string, out: Float64Array, at: number): void {
+export function skillNumbers(v: unknown, field: "skill", out: Float64Array, at: number): void {
   const s = object(v, field);
   onlyKeys(s, SKILL_KEYS, field);
-  SKILL_KEYS.forEach((k, i) => {
-    out[at + i] = optNumber(prop(s, k, `${field}.${k}`), `${field}.${k}`, 0);
-  });
+  for (let i = 0; i < SKILL_KEYS.length; i++) {
+    out[at + i] = optNumber(prop(s, SKILL_KEYS[i], SKILL_FIELDS[i]), SKILL_FIELDS[i], 0);
+  }
 }
 const BOUNDS_KEYS = ["speed", "elevation", "spin", "sidespin"] as const;
 const STATE_KEYS = ["position", "velocity", "spin"] as const;

@@ -11,9 +11,19 @@
 //! (touching a line counts, as a line call) with the ball clearing the cord, by a rank-1
 //! lattice rule ([`SAMPLES`] points of a Korobov lattice over the five errors through the
 //! inverse normal distribution): a deterministic number, the same natively and on wasm. Cross
-//! terms between errors are left out.
+//! terms between errors are left out but those of speed, elevation and topspin.
+//!
+//! **The azimuth** turns the whole flight about the vertical through the contact, exactly so in
+//! still air: its landing is the rotated landing (in the lattice, sample by sample), its
+//! clearance the centre flight's net pass turned to its new crossing (no flights; within
+//! 1.1 µm of flying the turned launch per degree). In a wind (which does not turn with the
+//! shot) and with obstacles its `±σ` pair is flown, the landings' difference from the
+//! rotation becoming row terms; so is it for spreads whose turned crossing lies more than
+//! 0.05 s from the pass (beyond ~15°). Measured against Monte Carlo: within 1.34 points up to
+//! 8° in still air and a 6 m/s cross wind; at 20°, where a spread shot turns ±60°, the
+//! clearance's quadratic in the azimuth error was 4.4 points off on a cross-court drive.
 
-use super::problem::{Eval, FlightProblem};
+use super::problem::{Eval, FlightProblem, Outcome};
 use crate::court::Rect;
 use crate::flight::BallState;
 use glam::DVec3;
@@ -176,6 +186,21 @@ impl Spread {
     }
 }
 
+/// Outcome `o` with its landing turned back by `turn` (rad) about the vertical through
+/// `origin`: where the flight would land if the azimuth only turned it.
+fn unturned(o: Outcome, turn: f64, origin: DVec3) -> Outcome {
+    let (Some(x), Some(z)) = (o[0], o[1]) else {
+        return o;
+    };
+    let (s, c) = math::sin_cos(turn);
+    let (dx, dz) = (x - origin.x, z - origin.z);
+    [
+        Some(origin.x + dx * c - dz * s),
+        Some(origin.z + dx * s + dz * c),
+        o[2],
+    ]
+}
+
 /// Landing `x`, `z` and the clearance of the cord (m, beyond touching it) of `e`, or `None`
 /// if it lands before the net.
 fn outcome(e: &Eval, slack: f64) -> Option<[f64; 3]> {
@@ -212,9 +237,11 @@ pub(super) fn p_in(
         .restepped(crate::flight::Integrator::Rk4, DIFFERENCE_STEP);
     // The azimuth turns the whole flight about the vertical through the contact (exactly so
     // in still air): the landing by a rotation (in the lattice), the clearance as the centre
-    // flight's net pass turned (`turned_clearance`), no flights. Obstacles' crossings move
-    // too: with obstacles its ±σ pair is flown.
-    let turn_flown = problem.has_obstacles();
+    // flight's net pass turned (`turned_clearance`), no flights. A wind does not turn with
+    // the shot, and obstacles' crossings move too: with either its ±σ pair is flown, and the
+    // landing rows take what the rotation misses.
+    let still = model.config().physics.wind == DVec3::ZERO;
+    let turn_flown = problem.has_obstacles() || !still;
     let flown_along = |k: usize| sd[k] > 0.0 && (k != 2 || turn_flown);
     // Every other difference flight is known before any is flown: the ±σ pairs of each error
     // and the interactions of speed, elevation and topspin (below), flown four at a time,
@@ -239,16 +266,13 @@ pub(super) fn p_in(
     let mut pass = None;
     for q in (0..n).step_by(4) {
         let s = &starts;
-        if n - q == 1 && q > 0 {
-            // One left: alone it costs about half of four together.
-            flown[q] = problem.outcome(&model, &s[q]);
-        } else {
-            let (four, first) =
-                problem.outcomes_quad(&model, [&s[q], &s[q + 1], &s[q + 2], &s[q + 3]]);
-            flown[q..q + 4].copy_from_slice(&four);
-            pass = pass.or(first);
-        }
+        let (four, first) = problem.outcomes_quad(&model, [&s[q], &s[q + 1], &s[q + 2], &s[q + 3]]);
+        flown[q..q + 4].copy_from_slice(&four);
+        pass = pass.or(first);
     }
+    // A flight off the design (rare: see below), as one lane of four, which keeps a second
+    // flight routine out of the module.
+    let fly = |s: &BallState| problem.outcomes_quad(&model, [s; 4]).0[0];
     let mut flown = flown[..n].iter();
     let base = (*flown.next()?)?;
     let mut slope = [[0.0; 5]; 3];
@@ -267,25 +291,30 @@ pub(super) fn p_in(
             let at = Spread::of(aimed, [hs[1], hs[2]]);
             at.state(&[1; 5], &hs)
         };
-        let (u, d) = if flown_along(k) {
-            ((*flown.next()?)?, (*flown.next()?)?)
+        let ((u, d), turned_only) = if flown_along(k) {
+            (((*flown.next()?)?, (*flown.next()?)?), false)
         } else if let (Some(u), Some(d)) = (turned(h), turned(-h)) {
-            (u, d)
+            ((u, d), true)
         } else {
             // The turned crossing is beyond the expansion's reach (a wide spread): flown.
-            let fly = |d: f64| problem.outcome(&model, &along(d));
-            (fly(h)?, fly(-h)?)
+            ((fly(&along(h))?, fly(&along(-h))?), false)
         };
         // The azimuth moves the landing by a rotation (in the lattice), the clearance by a
-        // row term.
-        for row in (if k == 2 { 2 } else { 0 })..3 {
+        // row term; a flown turn's landings are turned back by it first, leaving as their
+        // row terms what the rotation misses (nothing in still air).
+        let (u, d) = if k == 2 && !turned_only {
+            (unturned(u, h, origin), unturned(d, -h, origin))
+        } else {
+            (u, d)
+        };
+        for row in (if k == 2 && turned_only { 2 } else { 0 })..3 {
             if let (Some(u), Some(d), Some(b)) = (u[row], d[row], base[row]) {
                 slope[row][k] = (u - d) / (2.0 * h) * sd[k];
                 curve[row][k] = (u - 2.0 * b + d) / (2.0 * h * h) * sd[k] * sd[k];
             } else if let Some(b) = base[row] {
                 // One side lands before the net plane (no clearance there): the slope at the
                 // aimed shot, by a small step, without curvature.
-                let e = problem.outcome(&model, &along(STEPS[k]))?;
+                let e = fly(&along(STEPS[k]))?;
                 if let Some(v) = e[row] {
                     slope[row][k] = (v - b) / STEPS[k] * sd[k];
                 }
