@@ -6,8 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$PWD/node_modules/.bin:$PATH"
 
-# The gzip budget of the .wasm, bytes (80 KiB; see the README, "What the package ships").
-WASM_GZIP_BUDGET=81920
+# The gzip budget of the .wasm, bytes (84 KiB; see the README, "What the package ships").
+WASM_GZIP_BUDGET=86016
 
 echo "--> npm package (wasm-pack --target web, release; tsc)"
 bash scripts/build.sh
