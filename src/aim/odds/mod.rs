@@ -6,12 +6,14 @@
 //! The landing point and the net clearance are modelled as
 //! `y = y₀ + Σ_k (g_k·ε_k + c_k·ε_k²)` in the standardised errors `ε_k`: `y₀` the aimed shot's
 //! exact landing and clearance, `g_k` and `c_k` the slope and half the curvature along error
-//! `k` by central differences at `±σ_k` on the aim's search model (two flights per skill
-//! component with a spread). `p_in` is that model's probability of landing in the region
+//! `k` by central differences at `±σ_k` on a coarse model of the same physics (RK4 at
+//! 1/2 s; two flights per skill component with a spread, but the azimuth's:
+//! below), plus the interactions of speed, elevation and topspin (one flight per pair).
+//! `p_in` is that model's probability of landing in the region
 //! (touching a line counts, as a line call) with the ball clearing the cord, by a rank-1
 //! lattice rule ([`SAMPLES`] points of a Korobov lattice over the five errors through the
-//! inverse normal distribution): a deterministic number, the same natively and on wasm. Cross
-//! terms between errors are left out but those of speed, elevation and topspin.
+//! inverse normal distribution): a deterministic number, the same natively and on wasm. The
+//! other cross terms between errors are left out.
 //!
 //! **The azimuth** turns the whole flight about the vertical through the contact, exactly so in
 //! still air: its landing is the rotated landing (in the lattice, sample by sample), its
