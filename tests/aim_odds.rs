@@ -62,6 +62,32 @@ fn monte_carlo(
 }
 
 #[cfg(not(target_arch = "wasm32"))]
+/// `req` aimed with the odds of `skill` in `region`: `None` unless it hits, else its `pIn` and
+/// the Monte Carlo fraction of 10 000 executed shots, checked within two points.
+fn odds_and_monte_carlo(
+    cfg: &SimConfig,
+    mut req: spinshot::aim::AimRequest,
+    skill: Skill,
+    region: Region,
+) -> Option<(f64, f64)> {
+    req.odds = Some(Odds {
+        skill,
+        region: region.rect_on(&cfg.court),
+    });
+    let r = aim(&cfg.flight, &cfg.net, &req).unwrap();
+    if r.status != Status::Hit {
+        return None;
+    }
+    let p = r.p_in.unwrap();
+    let mc = monte_carlo(cfg, &r.launch, &skill, region, 10_000);
+    assert!(
+        (p - mc).abs() <= 0.02,
+        "p_in {p} vs Monte Carlo {mc}: {req:?}"
+    );
+    Some((p, mc))
+}
+
+#[cfg(not(target_arch = "wasm32"))]
 #[test]
 fn p_in_agrees_with_monte_carlo_within_two_points() {
     let cfg = SimConfig::default();
@@ -100,23 +126,12 @@ fn p_in_agrees_with_monte_carlo_within_two_points() {
         if i % 5 == 2 {
             req.bounds.sidespin = Range::new(-100.0, 100.0);
         }
-        req.odds = Some(Odds {
-            skill,
-            region: region.rect_on(&cfg.court),
-        });
-        let r = aim(&cfg.flight, &cfg.net, &req).unwrap();
-        if r.status != Status::Hit {
+        let Some((p, mc)) = odds_and_monte_carlo(&cfg, req, skill, region) else {
             continue;
-        }
+        };
         compared += 1;
-        let p = r.p_in.unwrap();
-        let mc = monte_carlo(&cfg, &r.launch, &skill, region, 10_000);
         worst = worst.max((p - mc).abs());
         spread.push(mc);
-        assert!(
-            (p - mc).abs() <= 0.02,
-            "p_in {p} vs Monte Carlo {mc}: {req:?}"
-        );
     }
     spread.sort_by(f64::total_cmp);
     eprintln!("p_in vs Monte Carlo over {compared} requests: worst difference {:.2} points; Monte Carlo from {:.3} to {:.3}", 100.0 * worst, spread[0], spread[spread.len() - 1]);
@@ -151,22 +166,11 @@ fn p_in_in_a_cross_wind_and_with_wide_azimuth_spreads_agrees_with_monte_carlo() 
             sidespin: if i % 4 < 2 { rng.range(5.0, 30.0) } else { 0.0 },
         };
         req.bounds.sidespin = Range::new(-100.0, 100.0);
-        req.odds = Some(Odds {
-            skill,
-            region: region.rect_on(&cfg.court),
-        });
-        let r = aim(&cfg.flight, &cfg.net, &req).unwrap();
-        if r.status != Status::Hit {
+        let Some((p, mc)) = odds_and_monte_carlo(&cfg, req, skill, region) else {
             continue;
-        }
+        };
         compared += 1;
-        let p = r.p_in.unwrap();
-        let mc = monte_carlo(&cfg, &r.launch, &skill, region, 10_000);
         worst = worst.max((p - mc).abs());
-        assert!(
-            (p - mc).abs() <= 0.02,
-            "p_in {p} vs Monte Carlo {mc}: {req:?}"
-        );
     }
     eprintln!(
         "cross winds and wide spreads: {compared} requests, worst difference {:.2} points",

@@ -776,7 +776,7 @@ impl FlightProblem {
             tau -= (point.z + tau * (vel.z + 0.5 * acc.z * tau)) / (vel.z + acc.z * tau);
         }
         // (A NaN, from a pass along the plane, fails too.)
-        if crate::math::abs(tau).is_nan() || crate::math::abs(tau) > MAX_TURN_TIME {
+        if tau.is_nan() || crate::math::abs(tau) > MAX_TURN_TIME {
             return None;
         }
         let crossing = NetPass {
@@ -865,12 +865,30 @@ mod tests {
     use crate::units::deg_to_rad;
     use glam::DVec3;
 
+    /// A curving problem on `launch`'s heading and sidespin at `target`, wide bounds.
+    fn problem_of(
+        flight: crate::flight::Flight,
+        launch: &Launch,
+        target: (f64, f64),
+    ) -> super::FlightProblem {
+        super::FlightProblem::curved(
+            flight,
+            launch.origin,
+            target,
+            [crate::aim::Range::new(0.0, 80.0); 3],
+            &crate::court::Net::default(),
+            0.0,
+            launch.azimuth,
+            launch.sidespin,
+        )
+    }
+
     /// [`super::FlightProblem::turned_clearance`] against flying the turned launch on the
-    /// odds' model (RK4 at its difference step), over drives, serves, lobs and slices from both sides, in
-    /// still air and in a 6.3 m/s wind, turned 0.3° to 3°, per degree of turn: within
-    /// 0.01 mm in still air (where the turn is exact: measured 1.1 µm) and 1 cm in the wind,
-    /// which does not turn with the shot (measured 5.8 mm; the odds' rotation of the landing
-    /// makes the same approximation).
+    /// odds' model (RK4 at its difference step), over drives, serves, lobs and slices from
+    /// both sides, in still air and in a 6.3 m/s wind, turned 0.3° to 3°, per degree of turn:
+    /// within 0.01 mm in still air (where the turn is exact: measured 2.7 µm at the 1/2 s
+    /// step, 1.1 µm at 1/3 s) and 1 cm in the wind, which does not turn with the shot
+    /// (measured 5.8 mm; the odds fly the azimuth's pair in a wind).
     #[test]
     fn a_turned_pass_clears_as_the_turned_flight() {
         let (mut worst_still, mut worst_wind, mut n) = (0.0f64, 0.0f64, 0);
@@ -898,16 +916,7 @@ mod tests {
                         spin,
                         sidespin,
                     };
-                    let problem = super::FlightProblem::curved(
-                        exact,
-                        launch.origin,
-                        (0.0, 8.0),
-                        [crate::aim::Range::new(0.0, 80.0); 3],
-                        &crate::court::Net::default(),
-                        0.0,
-                        az,
-                        sidespin,
-                    );
+                    let problem = problem_of(exact, &launch, (0.0, 8.0));
                     let fly = |l: &Launch| {
                         let s = l.state(model.radius()).unwrap();
                         let (e, p) = problem.outcomes_quad(&model, [&s, &s, &s, &s]);
@@ -959,16 +968,7 @@ mod tests {
             spin: 150.0,
             sidespin: 0.0,
         };
-        let problem = super::FlightProblem::curved(
-            exact,
-            drive.origin,
-            (3.3, 4.9),
-            [crate::aim::Range::new(0.0, 80.0); 3],
-            &crate::court::Net::default(),
-            0.0,
-            0.2,
-            0.0,
-        );
+        let problem = problem_of(exact, &drive, (3.3, 4.9));
         let s = drive.state(model.radius()).unwrap();
         let pass = problem.outcomes_quad(&model, [&s; 4]).1.unwrap();
         assert!(problem

@@ -18,7 +18,7 @@
 //! **The azimuth** turns the whole flight about the vertical through the contact, exactly so in
 //! still air: its landing is the rotated landing (in the lattice, sample by sample), its
 //! clearance the centre flight's net pass turned to its new crossing (no flights; within
-//! 1.1 µm of flying the turned launch per degree). In a wind (which does not turn with the
+//! 2.7 µm of flying the turned launch per degree). In a wind (which does not turn with the
 //! shot) and with obstacles its `±σ` pair is flown, the landings' difference from the
 //! rotation becoming row terms; so is it for spreads whose turned crossing lies more than
 //! 0.05 s from the pass (beyond ~15°). Measured against Monte Carlo: within 1.34 points up to
