@@ -107,7 +107,7 @@ impl Seed {
             }
             (SeedAt::Frontier, Kind::SpeedMax) => [0.0, shift / d[0][1]],
             (SeedAt::Frontier, Kind::AlphaMin) | (SeedAt::Top, _) => [shift / d[0][0], 0.0],
-            (SeedAt::Kink, _) => [0.0, 0.0],
+            (SeedAt::Kink | SeedAt::Polish(_), _) => [0.0, 0.0],
         };
         if dz[0].is_finite() && dz[1].is_finite() {
             self.z = [self.z[0] + dz[0], self.z[1] + dz[1]];
@@ -127,6 +127,10 @@ enum SeedAt {
     /// frontier) passes below the net: `z` the top's speed and elevation, `d[0][0]` its
     /// landing's slope in speed.
     Top,
+    /// The exact polish of a winner freeing these variables: `z` the exact solution's speed
+    /// and elevation less the coarse winner's, `d[0][2]` its spin's (the coarse model's
+    /// offset from the exact flight there, which a neighbour's differs from by little).
+    Polish(Free),
 }
 
 /// [`solve`], whose frontier and kink solves start from `seeds` (a neighbouring target's,

@@ -43,15 +43,38 @@ impl<P: ShotProblem> Fast<'_, P> {
             jac[0][j] = (fp[0] - fc[0]) / h;
             jac[1][j] = if n == 2 { (fp[1] - fc[1]) / h } else { 0.0 };
         }
+        // A plan's first exact flight: the coarse winner moved as the neighbour's polish moved
+        // its own (the coarse model's offset from the exact flight changes little between
+        // neighbours), so the Newton step from there is short and lands within the tolerance
+        // where from the winner itself a third or fourth flight was needed (benchmark plan:
+        // 166 → 114 exact flights). That first flight is not taken even when it lands within
+        // the tolerance: the step from it makes the solution the one the winner's own path
+        // converges to (landing within 1 µm, the clearance off by 2 µm, a steep shot's time
+        // differed by 1.2 µs).
         let mut z = p.e.z;
+        let mut moved = false;
+        if let Some(s) = self.polish_seed(p) {
+            let by = [s.z[0], s.z[1], s.d[0][2]];
+            if vars
+                .iter()
+                .all(|&i| (b[i].min..=b[i].max).contains(&(z[i] + by[i])))
+            {
+                for &i in vars {
+                    z[i] += by[i];
+                }
+                moved = true;
+            }
+        }
         let Some(mut e) = self.eval(Model::Exact, z)? else {
             return Ok(None);
         };
         let Some(mut f) = resid(&e) else {
             return Ok(None);
         };
-        for _ in 0..8 {
-            if math::abs(f[0]) <= self.eps && e.clears() {
+        for it in 0..8 {
+            let converged = math::abs(f[0]) <= self.eps && e.clears();
+            if converged && (it > 0 || !moved) {
+                self.seed_polish(p, &e);
                 return Ok(Some(e));
             }
             let dx = if n == 1 {

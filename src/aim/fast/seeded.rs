@@ -8,9 +8,16 @@
 //! function), to the same tolerances; where it does not converge quickly the regular solve
 //! runs as without a seed.
 
-use super::{Fast, Kind, Model, Point, Seed, SeedAt, DA, DW, NET_EPS, R, SEED_STEPS};
+use super::{Fast, Kind, Model, Point, Seed, SeedAt, NET_EPS, R, SEED_STEPS};
 use crate::aim::{Eval, ShotProblem};
 use crate::math;
+
+/// Elevation (rad) and spin (rad/s) steps of a kink's partials: small, as the polish's own,
+/// since the partials are the kink polish's Jacobian, whose error sets how far its first
+/// Newton step lands from the target (with the frontier slope's steps, 1e-4 and 0.5, most
+/// kink polishes of the benchmark plan took four exact flights; with these, two or three).
+const KINK_DA: f64 = 1e-6;
+const KINK_DW: f64 = 1e-3;
 
 /// Solves `jac · dx = −f`; `None` if singular.
 fn newton_step(jac: &[[f64; 2]; 2], f: [f64; 2]) -> Option<[f64; 2]> {
@@ -190,13 +197,10 @@ impl<P: ShotProblem> Fast<'_, P> {
             (u[0] >= ab.min && u[0] <= ab.max && u[1] >= w0 && u[1] <= w1)
                 .then_some([vb.max, u[0], u[1]])
         };
-        let Some((e, j)) = self.newton_net(m, [s.z[1], s.w], jac, at)? else {
+        let Some((e, _)) = self.newton_net(m, [s.z[1], s.w], jac, at)? else {
             return Ok(None);
         };
-        self.push_seed(
-            e,
-            [[f64::NAN, j[0][0], j[0][1]], [f64::NAN, j[1][0], j[1][1]]],
-        );
+        self.seed_kink(&e)?;
         Ok(Some(e))
     }
 
@@ -209,8 +213,12 @@ impl<P: ShotProblem> Fast<'_, P> {
         }
         let [v, a, w] = e.z;
         let ab = self.bounds()[1];
-        let da = if a + DA <= ab.max { DA } else { -DA };
-        let dw = DW;
+        let da = if a + KINK_DA <= ab.max {
+            KINK_DA
+        } else {
+            -KINK_DA
+        };
+        let dw = KINK_DW;
         let flown = self
             .p
             .evaluate_coarse_quad([[v, a + da, w], [v, a, w + dw], [v, a, w], [v, a, w]], 2)?;
@@ -226,6 +234,30 @@ impl<P: ShotProblem> Fast<'_, P> {
             self.push_seed(*e, [[f64::NAN, pa[0], pw[0]], [f64::NAN, pa[1], pw[1]]]);
         }
         Ok(())
+    }
+
+    /// The neighbour's polish of a winner freeing the variables `p` frees, near in spin (as
+    /// [`Fast::seed_near`]).
+    pub(super) fn polish_seed(&self, p: &Point) -> Option<Seed> {
+        let reach = 0.1 * self.bounds()[2].width() + 1.0;
+        self.seeds
+            .iter()
+            .find(|s| s.at == SeedAt::Polish(p.free) && math::abs(s.w - p.w) <= reach)
+            .copied()
+    }
+
+    /// Records how the polish moved the coarse winner `p` to the exact shot `e`.
+    pub(super) fn seed_polish(&mut self, p: &Point, e: &Eval) {
+        if self.seeding && self.found.len() < super::CACHE {
+            let (c, x) = (p.e.z, e.z);
+            self.found.push(Seed {
+                kind: p.kind,
+                at: SeedAt::Polish(p.free),
+                w: p.w,
+                z: [x[0] - c[0], x[1] - c[1]],
+                d: [[0.0, 0.0, x[2] - c[2]], [0.0; 3]],
+            });
+        }
     }
 
     /// Records the kink at `e` with partials `d` as a seed.
