@@ -24,9 +24,10 @@ const ENTRIES: usize = HALF.div_ceil(4);
 /// What judges a sample: the aimed shot's landing and clearance, the azimuth deviation, the
 /// region, in `f32`.
 pub(super) struct Sample {
+    /// The landing `x`, `z` from the contact point, and the clearance.
     y0: [f32; 3],
     turn: f32,
-    origin: [f32; 2],
+    /// The region from the contact point.
     rect: [f32; 4],
     r2: f32,
 }
@@ -42,11 +43,12 @@ impl Sample {
         rect: [f64; 4],
         radius: f64,
     ) -> Sample {
+        // Both from the contact point: the azimuth turns the landing about it.
+        let [ox, oz] = origin;
         Sample {
-            y0: y0.map(|v| v as f32),
+            y0: [y0[0] - ox, y0[1] - oz, y0[2]].map(|v| v as f32),
             turn: turn as f32,
-            origin: origin.map(|v| v as f32),
-            rect: rect.map(|v| v as f32),
+            rect: [rect[0] - ox, rect[1] - ox, rect[2] - oz, rect[3] - oz].map(|v| v as f32),
             r2: (radius * radius) as f32,
         }
     }
@@ -79,9 +81,7 @@ impl Sample {
         // azimuth with every error that changes the length (a longer shot turned further
         // aside lands wider). Its row terms are the clearance's only.
         if let Some((sin, cos)) = turn {
-            let (dx, dz) = (x - c(self.origin[0]), z - c(self.origin[1]));
-            x = c(self.origin[0]) + dx * cos + dz * sin;
-            z = c(self.origin[1]) - dx * sin + dz * cos;
+            (x, z) = (x * cos + z * sin, z * cos - x * sin);
         }
         // In when within the ball's radius of the rectangle (as a line call).
         let r = self.rect;
@@ -214,15 +214,16 @@ mod simd {
         #[inline(always)]
         fn outside(self, lo: f32, hi: f32) -> F32x4 {
             let (below, above) = (F32x4::splat(lo) - self, self - F32x4::splat(hi));
-            let m = v128_bitselect(below.0, above.0, f32x4_gt(below.0, above.0));
-            let zero = f32x4_splat(0.0);
-            F32x4(v128_bitselect(m, zero, f32x4_gt(m, zero)))
+            // `pmax(a, b)` is `a < b ? b : a`, the scalar code's selects exactly (NaN
+            // included), in one instruction each.
+            let m = f32x4_pmax(above.0, below.0);
+            F32x4(f32x4_pmax(f32x4_splat(0.0), m))
         }
         #[inline(always)]
         fn good(clearance: F32x4, d2: F32x4, r2: f32) -> u32 {
-            let clears = v128_not(f32x4_lt(clearance.0, f32x4_splat(0.0)));
+            let under = f32x4_lt(clearance.0, f32x4_splat(0.0));
             let near = f32x4_le(d2.0, f32x4_splat(r2));
-            i32x4_bitmask(v128_and(clears, near)) as u32
+            i32x4_bitmask(v128_andnot(near, under)) as u32
         }
     }
 }
