@@ -95,6 +95,14 @@ spin_test! {
         // The search with the closest shot gives the same reason (its grid's flights, lobs
         // landing long, would say `tooLong`: the proof outranks them).
         assert_eq!(run(AimRequest { closest: true, ..req }).status, r.status);
+        // With a skill, only the searched closest shot carries odds (the plan's shot is no
+        // shot a player would choose).
+        let odds = Some(spinshot::aim::Odds {
+            skill: spinshot::aim::Skill { speed: 1.0, elevation: 0.01, azimuth: 0.01, spin: 10.0, sidespin: 5.0 },
+            region: spinshot::court::Region::SinglesHalf(spinshot::court::Side::Far).rect_on(&spinshot::court::Court::default()),
+        });
+        assert_eq!(run(AimRequest { odds, ..req }).p_in, None);
+        assert!(run(AimRequest { odds, closest: true, ..req }).p_in.is_some());
     }
 }
 

@@ -132,7 +132,8 @@ pub struct AimRequest {
     /// For an unreachable target, search beyond the diagnosis's grid for the closest
     /// net-clearing shot (default `true`; planning calls that only rank targets skip it, and
     /// then a planar aim skips the grid too: its reason and shot come from the solve's own
-    /// flights, the nearest net-clearing one flown exactly).
+    /// flights, the nearest net-clearing one flown exactly; and an unreachable result carries
+    /// no [`AimResult::p_in`]).
     pub closest: bool,
     /// With an area, the shot lands anywhere in it, the fastest such (see [`area`]);
     /// `target` is then unused.
@@ -246,7 +247,9 @@ pub struct AimResult {
     /// Solver diagnostics.
     pub diagnostics: Diagnostics,
     /// With [`AimRequest::odds`]: the probability that the shot, executed with that skill,
-    /// lands in the region (touching a line counts) and clears the cord (see [`odds`]).
+    /// lands in the region (touching a line counts) and clears the cord (see [`odds`]);
+    /// `None` for an unreachable target aimed without the closest shot's search
+    /// ([`AimRequest::closest`] `false`: its shot is no shot a player would choose).
     pub p_in: Option<f64>,
     /// With [`AimRequest::over`]: how far the ball's centre passes above the lowest-cleared
     /// obstacle's height, m (`None` without obstacles, or when it passes none).
@@ -671,7 +674,11 @@ fn finish(
     // The aim's clearance holds the margin and a millimetre; the odds count a ball that does
     // not touch the cord.
     let slack = margin + 1e-3 - radius;
-    let p_in = match req.odds {
+    // An unreachable aim without the closest shot's search (a plan's) carries no odds: its
+    // shot is only the nearest net-clearing flight of the solve's own, no shot a player would
+    // choose (and a plan ranks it last whatever its odds).
+    let odds = req.odds.filter(|_| status == Status::Hit || req.closest);
+    let p_in = match odds {
         Some(o) if eval.time.is_finite() => {
             odds::p_in(problem, &launch, &eval, &o, slack, radius).or(Some(0.0))
         }

@@ -320,7 +320,8 @@ export interface AimRequest {
    * For an unreachable target, search for the closest net-clearing shot beyond the
    * diagnosis's grid (default true; `planShot` turns it off: it only ranks targets). Off, a
    * shot without sidespin or cross wind skips the grid too: the reason comes from the
-   * solver's own flights, the shot is the nearest net-clearing one it flew.
+   * solver's own flights, the shot is the nearest net-clearing one it flew. Off, an
+   * unreachable result carries no `pIn`.
    */
   closest?: boolean;
   /** Where the shot must land for `pIn` (default: the singles half across the net). */
@@ -386,7 +387,8 @@ export interface AimResult {
   };
   /**
    * With `skill`: the probability that the shot, executed with that skill, lands in `region`
-   * (touching a line counts) and clears the net; null without.
+   * (touching a line counts) and clears the net; null without, and for an unreachable target
+   * aimed with `closest: false` (as `planShot` aims: its shot is no shot a player would choose).
    */
   pIn: number | null;
   /** With `over`: how far the centre passes above the lowest-cleared obstacle's height, m; null without. */

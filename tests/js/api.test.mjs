@@ -494,6 +494,10 @@ test("closest: false skips the closest-shot search of an unreachable target", ()
   assert.equal(skipped.reason, searched.reason);
   assert.ok(skipped.diagnostics.flights < searched.diagnostics.flights, `${skipped.diagnostics.flights} vs ${searched.diagnostics.flights}`);
   assert.ok(searched.miss <= skipped.miss + 1e-12);
+  // With a skill, the searched closest shot carries its odds; the skipped one none.
+  const skill = { speed: 1, elevation: 0.01, azimuth: 0.01, spin: 10, sidespin: 5 };
+  assert.equal(typeof aim({ ...far, skill }).pIn, "number");
+  assert.equal(aim({ ...far, skill, closest: false }).pIn, null);
   // A reachable target is the same either way.
   assert.deepEqual(aim({ ...request, closest: false }), aim(request));
   assert.throws(() => aim({ ...request, closest: "no" }), (e) => e instanceof TypeError && /`closest`/.test(e.message));
