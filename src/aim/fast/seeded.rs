@@ -127,9 +127,24 @@ impl<P: ShotProblem> Fast<'_, P> {
         };
         let inside = |x: f64, r: crate::aim::Range| x >= r.min && x <= r.max;
         let at = |u: [f64; 2]| (inside(u[0], vb) && inside(u[1], ab)).then_some([u[0], u[1], w]);
-        Ok(self
-            .newton_net(m, [s.z[0] + d0[0], s.z[1] + d0[1]], jac, at)?
-            .map(|r| r.0))
+        let mut u = [s.z[0] + d0[0], s.z[1] + d0[1]];
+        // This target's net-limited point at another spin, solved already from the seed
+        // there: the seed here is off by about as much (both were moved for this target
+        // by the same linearisation).
+        let done = self
+            .found
+            .iter()
+            .find(|f| f.at == SeedAt::Frontier && f.kind == Kind::Net && f.w != w);
+        if let Some(f) = done {
+            if let Some(t) = self
+                .seeds
+                .iter()
+                .find(|t| t.at == SeedAt::Frontier && t.kind == Kind::Net && t.w == f.w)
+            {
+                u = [u[0] + f.z[0] - t.z[0], u[1] + f.z[1] - t.z[1]];
+            }
+        }
+        Ok(self.newton_net(m, u, jac, at)?.map(|r| r.0))
     }
 
     /// The lowest elevation landing `(v_max, ·, w)` on the target, by secant steps from the
