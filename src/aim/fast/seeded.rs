@@ -120,7 +120,7 @@ impl<P: ShotProblem> Fast<'_, P> {
     /// so the curve has one point clearing the net exactly.
     pub(super) fn seeded_net(&mut self, m: Model, w: f64, s: &Seed) -> R<Option<Eval>> {
         let [vb, ab, _] = self.bounds();
-        let jac = [[s.d[0][0], s.d[0][1]], [s.d[1][0], s.d[1][1]]];
+        let mut jac = [[s.d[0][0], s.d[0][1]], [s.d[1][0], s.d[1][1]]];
         let dw = w - s.w;
         let Some(d0) = newton_step(&jac, [s.d[0][2] * dw, s.d[1][2] * dw]) else {
             return Ok(None);
@@ -130,7 +130,8 @@ impl<P: ShotProblem> Fast<'_, P> {
         let mut u = [s.z[0] + d0[0], s.z[1] + d0[1]];
         // This target's net-limited point at another spin, solved already from the seed
         // there: the seed here is off by about as much (both were moved for this target
-        // by the same linearisation).
+        // by the same linearisation), its partials too (they change with the target; the
+        // neighbour's alone left Newton converging linearly, four or five flights).
         let done = self
             .found
             .iter()
@@ -142,6 +143,11 @@ impl<P: ShotProblem> Fast<'_, P> {
                 .find(|t| t.at == SeedAt::Frontier && t.kind == Kind::Net && t.w == f.w)
             {
                 u = [u[0] + f.z[0] - t.z[0], u[1] + f.z[1] - t.z[1]];
+                for r in 0..2 {
+                    for c in 0..2 {
+                        jac[r][c] += f.d[r][c] - t.d[r][c];
+                    }
+                }
             }
         }
         Ok(self.newton_net(m, u, jac, at)?.map(|r| r.0))
