@@ -8,58 +8,10 @@ mod common;
 use spinshot::aim::{aim, perturb, Odds, Range, Skill};
 use spinshot::court::{Region, ServiceBox, Side};
 use spinshot::sim::SimConfig;
-// The Monte Carlo comparison's (natively only: it flies 300 000 shots).
+// The Monte Carlo comparison's (natively only: it flies 300 000 shots; the reference is
+// `common::odds`).
 #[cfg(not(target_arch = "wasm32"))]
 use spinshot::aim::Status;
-#[cfg(not(target_arch = "wasm32"))]
-use spinshot::sim::{EventKind, LaunchOptions, Simulation};
-#[cfg(not(target_arch = "wasm32"))]
-use std::collections::HashMap;
-
-#[cfg(not(target_arch = "wasm32"))]
-/// The fraction of `n` executed shots of `launch` that land in `region` without touching the net.
-fn monte_carlo(
-    cfg: &SimConfig,
-    launch: &spinshot::flight::Launch,
-    skill: &Skill,
-    region: Region,
-    n: u32,
-) -> f64 {
-    let mut sim = Simulation::new(*cfg).unwrap();
-    let r = sim.flight().radius();
-    let opts = LaunchOptions {
-        region: Some(region),
-    };
-    let mut pending = HashMap::new();
-    for seed in 0..n {
-        let l = perturb(launch, skill, seed as u64);
-        let id = sim.launch(l.state(r).unwrap(), opts).unwrap();
-        pending.insert(id, ());
-    }
-    let mut good = 0;
-    for _ in 0..1200 {
-        if pending.is_empty() {
-            break;
-        }
-        sim.step(1.0 / 60.0).unwrap();
-        for e in sim.events() {
-            if !pending.contains_key(&e.ball) {
-                continue;
-            }
-            match e.kind {
-                EventKind::NetHit | EventKind::NetCord { .. } | EventKind::OutOfPlay { .. } => {
-                    pending.remove(&e.ball);
-                }
-                EventKind::Bounce { call, .. } => {
-                    good += call.is_in as u32;
-                    pending.remove(&e.ball);
-                }
-                _ => {}
-            }
-        }
-    }
-    good as f64 / n as f64
-}
 
 #[cfg(not(target_arch = "wasm32"))]
 /// `req` aimed with the odds of `skill` in `region`: `None` unless it hits, else its `pIn` and
@@ -79,7 +31,7 @@ fn odds_and_monte_carlo(
         return None;
     }
     let p = r.p_in.unwrap();
-    let mc = monte_carlo(cfg, &r.launch, &skill, region, 10_000);
+    let mc = common::odds::monte_carlo(cfg, &r.launch, &skill, region, 10_000);
     assert!(
         (p - mc).abs() <= 0.02,
         "p_in {p} vs Monte Carlo {mc}: {req:?}"
@@ -95,37 +47,11 @@ fn p_in_agrees_with_monte_carlo_within_two_points() {
     let mut compared = 0;
     let mut worst: f64 = 0.0;
     let mut spread = Vec::new();
-    for (i, mut req) in common::aim_requests(40, 5).into_iter().enumerate() {
+    for (i, req) in common::aim_requests(40, 5).into_iter().enumerate() {
         if compared >= 30 {
             break;
         }
-        let serve = i % 4 == 0;
-        let region = if serve {
-            Region::Service(
-                Side::Far,
-                if req.target.0 > 0.0 {
-                    ServiceBox::Deuce
-                } else {
-                    ServiceBox::Ad
-                },
-            )
-        } else {
-            Region::SinglesHalf(Side::of(req.target.1))
-        };
-        let skill = Skill {
-            speed: rng.range(0.3, 2.0),
-            elevation: rng.range(0.3, 2.0).to_radians(),
-            azimuth: rng.range(0.3, 2.0).to_radians(),
-            spin: rng.range(5.0, 40.0),
-            sidespin: if i % 3 == 0 {
-                rng.range(5.0, 30.0)
-            } else {
-                0.0
-            },
-        };
-        if i % 5 == 2 {
-            req.bounds.sidespin = Range::new(-100.0, 100.0);
-        }
+        let (req, skill, region) = common::odds::varied(i, req, &mut rng);
         let Some((p, mc)) = odds_and_monte_carlo(&cfg, req, skill, region) else {
             continue;
         };
@@ -249,5 +175,5 @@ spin_test! {
 }
 
 /// The digest of `pIn` over the requests above; the same on every target (0x0fe547caa377bb81
-/// while the differences were flown at 1/3 s).
-const P_IN_DIGEST: u64 = 0x4159e7890e330271;
+/// while the differences were flown at 1/3 s, 0x4159e7890e330271 on the 1 021-point lattice).
+const P_IN_DIGEST: u64 = 0x80d9d8d7894905b4;

@@ -74,6 +74,8 @@ impl Digest {
 
 mod requests;
 pub use requests::{aim_requests, Rng};
+#[cfg(not(target_arch = "wasm32"))]
+pub mod odds;
 
 /// Flies `launch` in a simulation with `cfg`, `frames` frames of `dt` s at most: the first
 /// bounce point and the last net-crossing clearance (NaN if none). Panics if the ball touches

@@ -64,7 +64,7 @@ test("planShot's candidates are the aims a request per candidate gives, to the s
     assert.ok(r.result.miss < 1e-4 && r.result.netClearance >= 0.05 - 1e-9, t);
     for (const k of ["speed", "elevation", "spin"]) assert.ok(Math.abs(r.result.launch[k] - a.launch[k]) <= 1e-4 * (1 + Math.abs(a.launch[k])), `${t} ${k}`);
     // A shot that moved by a hair may move a lattice point across a line.
-    assert.ok(Math.abs(r.result.pIn - a.pIn) <= 3 / 1020, `${t}: pIn ${r.result.pIn} vs ${a.pIn}`);
+    assert.ok(Math.abs(r.result.pIn - a.pIn) <= 3 / 768, `${t}: pIn ${r.result.pIn} vs ${a.pIn}`);
   }
   assert.ok(planned < 0.8 * alone, `${planned} flights planned, ${alone} alone`);
   assert.ok(ranked.some((r) => r.result.status === "hit" && r.result.pIn > 0), "hits with odds");

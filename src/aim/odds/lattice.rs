@@ -8,14 +8,21 @@
 
 use core::ops::{Add, Mul, Sub};
 
-/// Points of the rank-1 lattice over the launch errors (a prime).
-const LATTICE: usize = 1021;
+/// Points of the rank-1 lattice over the launch errors (a prime): as accurate against Monte
+/// Carlo as 1 021 points, a quarter of the work fewer. Measured (`examples/odds_study.rs`,
+/// 40 000 shots per request, seeds 7, 99, 5 then 11, 23, 42: 235 and 236 requests): mean
+/// difference 0.30 and 0.32 points, worst 1.43 and 1.65, against 0.30 and 0.36, 1.75 and 1.85
+/// at 1 021 points; on the first set 607 points gave 0.32 and 1.69, 509 gave 0.35 and 2.05,
+/// 701 gave 0.37 and 2.03 (a lattice's quality here varies with its generator as much as with
+/// its size).
+const LATTICE: usize = 769;
 /// Samples of the lattice rule per `p_in`: the lattice's points but its origin, which come in
 /// antipodal pairs (the point of `s` and of `LATTICE − s`: errors `ε` and `−ε`).
 pub const SAMPLES: usize = LATTICE - 1;
 /// Generator of the Korobov lattice `(1, g, g², g³, g⁴) mod LATTICE`: the `g` with the least
-/// `P₂` figure of merit for five dimensions at this size (searched over all `g`).
-const KOROBOV: usize = 119;
+/// `P₂` figure of merit for five dimensions at this size (searched over all `g`; 1.03, where
+/// 1 021 points' best, 119, has 0.73).
+const KOROBOV: usize = 135;
 /// Half-points (the points `s = 1 … SAMPLES / 2`; their antipodes are the other half).
 const HALF: usize = SAMPLES / 2;
 /// Entries of the features table: four half-points each, the last one padded.
@@ -241,13 +248,13 @@ fn parts<L: Judge>(c: &[L; 13], f: &[L; 13]) -> (L, L) {
     (odd, even)
 }
 
-/// The thirteen features of every half-point of the lattice — the points `s = 1 … 510`, whose
+/// The thirteen features of every half-point of the lattice — the points `s = 1 … 384`, whose
 /// antipodes `LATTICE − s` are the other half — its standardised errors `ε₀ … ε₄` (normal
 /// quantiles at the point's coordinates `(s·gᵏ mod LATTICE)/LATTICE`, never 0 or 1: the
 /// lattice is prime and the origin left out), their squares and the products
 /// `ε₀ε₁, ε₀ε₃, ε₁ε₃`, in `f32` — four half-points to an entry, as a SIMD128 vector loads
-/// them: entry `p` holds half-points `4p + 1 … 4p + 4` lane by lane (the last entry's last
-/// two lanes are padding, zero, never counted).
+/// them: entry `p` holds half-points `4p + 1 … 4p + 4` lane by lane (with another lattice
+/// size the last entry's last lanes would be padding, zero, never counted).
 type Features = [[[f32; 4]; 13]; ENTRIES];
 
 /// The lattice's [`Features`]: they depend on the lattice alone, so they are computed once

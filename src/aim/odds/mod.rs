@@ -40,10 +40,11 @@ pub use lattice::SAMPLES;
 /// Step of the model the odds' differences are flown on, s: RK4 at 1/2 s. Its landings move
 /// by up to a metre against the exact flight (17 cm at 1/3 s, 2 cm at the aim's 1/5 s, over
 /// the search model's grid of 240 shots), their differences over a deviation by far less:
-/// against Monte Carlo the worst of the 30 requests of `tests/aim_odds.rs` is 0.92 points at
-/// 1/2 s, 0.96 at 1/3 s and 1.03 at 1/5 s, and over twice 79 further requests (other seeds)
-/// the mean difference 0.41–0.44 points at 1/2 s and 0.42–0.43 at 1/3 s, the worst 1.86 at
-/// both. `pIn` costs 10 % less than at 1/3 s.
+/// against Monte Carlo (on the 1 021-point lattice then) the worst of the 30 requests of
+/// `tests/aim_odds.rs` was 0.92 points at 1/2 s, 0.96 at 1/3 s and 1.03 at 1/5 s, and over
+/// twice 79 further requests (other seeds) the mean difference 0.41–0.44 points at 1/2 s and
+/// 0.42–0.43 at 1/3 s, the worst 1.86 at both (1.01 over the 30 on the present 769 points).
+/// `pIn` costs 10 % less than at 1/3 s.
 pub(crate) const DIFFERENCE_STEP: f64 = 1.0 / 2.0;
 
 /// Largest standard deviation of each skill component (speed m/s, angles rad, spins rad/s).
