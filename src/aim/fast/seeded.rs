@@ -143,10 +143,9 @@ impl<P: ShotProblem> Fast<'_, P> {
                 .find(|t| t.at == SeedAt::Frontier && t.kind == Kind::Net && t.w == f.w)
             {
                 u = [u[0] + f.z[0] - t.z[0], u[1] + f.z[1] - t.z[1]];
-                for r in 0..2 {
-                    for c in 0..2 {
-                        jac[r][c] += f.d[r][c] - t.d[r][c];
-                    }
+                for (row, (fd, td)) in jac.iter_mut().zip(f.d.iter().zip(&t.d)) {
+                    row[0] += fd[0] - td[0];
+                    row[1] += fd[1] - td[1];
                 }
             }
         }
