@@ -883,6 +883,74 @@ mod tests {
         )
     }
 
+    /// What the curve-top check's early end rests on (`Fast::speed_root_near` with `below`):
+    /// at a fixed elevation and spin, the net clearance grows with speed, on the search model
+    /// as on the exact flight. Over contacts at the baseline and inside it, low and high, in
+    /// still air and in a head and a tail wind, spins from −300 to 500 rad/s, elevations from
+    /// −5° to 40°, speeds 10 to 60 m/s a metre per second apart.
+    #[test]
+    fn the_net_clearance_grows_with_speed_at_a_fixed_elevation() {
+        use crate::aim::ShotProblem;
+        let mut checked = 0;
+        for wind in [
+            DVec3::ZERO,
+            DVec3::new(0.0, 0.0, 5.0),
+            DVec3::new(1.0, 0.0, -5.0),
+        ] {
+            let mut cfg = FlightConfig::default();
+            cfg.physics.wind = wind;
+            let flight = cfg.build().unwrap();
+            for origin in [
+                DVec3::new(-2.4, 0.6, -10.0),
+                DVec3::new(0.5, 2.6, -11.9),
+                DVec3::new(3.0, 1.0, -6.0),
+            ] {
+                let p = super::FlightProblem::new(
+                    flight,
+                    origin,
+                    (0.5, 0.3),
+                    [
+                        crate::aim::Range::new(0.0, 80.0),
+                        crate::aim::Range::new(-1.0, 1.0),
+                        crate::aim::Range::new(-500.0, 500.0),
+                    ],
+                    &crate::court::Net::default(),
+                    0.0,
+                );
+                for w in (-3..=5).map(|k| 100.0 * k as f64) {
+                    for deg in (-1..=8).map(|k| 5.0 * k as f64) {
+                        let a = deg_to_rad(deg);
+                        // The last speed's clearance on the search model and exactly.
+                        let mut last: Option<[f64; 2]> = None;
+                        for v in 10..=60 {
+                            let z = [v as f64, a, w];
+                            let c =
+                                [p.fly_coarse(z), p.fly(z)].map(|e| e.and_then(|e| e.clearance));
+                            let (Some(coarse), Some(exact)) = (c[0], c[1]) else {
+                                last = None;
+                                continue;
+                            };
+                            // Where the check decides: near the cord or under it (high
+                            // over it, the clearance across a steep path may dip by a
+                            // fraction of a millimetre: 6.4080 → 6.4076 m at 40° and
+                            // backspin).
+                            match last {
+                                Some([lc, le]) if lc < 0.5 => {
+                                    assert!(coarse >= lc && exact >= le, "spin {w}, {deg}°, {v} m/s: {coarse} after {lc}, {exact} after {le}");
+                                    checked += 1;
+                                }
+                                _ => {}
+                            }
+                            last = Some([coarse, exact]);
+                        }
+                    }
+                }
+            }
+        }
+        std::eprintln!("net clearance against speed: {checked} consecutive pairs near or under the cord");
+        assert!(checked > 5_000, "{checked}");
+    }
+
     /// [`super::FlightProblem::turned_clearance`] against flying the turned launch on the
     /// odds' model (RK4 at its difference step), over drives, serves, lobs and slices from
     /// both sides, in still air and in a 6.3 m/s wind, turned 0.3° to 3°, per degree of turn:

@@ -26,7 +26,9 @@ impl<P: ShotProblem> Fast<'_, P> {
         if let Top::Below { v, k } = self.top {
             // A neighbouring target's top at this spin is the better guess.
             let (v, k) = self.top_seed(w).unwrap_or((v, k));
-            if let Some((e, k)) = self.speed_root_near(m, ab.max, w, v, Some(k))? {
+            // Decided as soon as a flight lands long a centimetre or more under the cord.
+            let below = Some(NET_EPS - 0.01);
+            if let Some((e, k)) = self.speed_root_near(m, ab.max, w, v, Some(k), below)? {
                 match e.clearance {
                     Some(c) if c - NET_EPS < -0.5 * NET_EPS => {
                         self.top = Top::Below { v: e.z[0], k };
@@ -204,7 +206,7 @@ impl<P: ShotProblem> Fast<'_, P> {
             if self.p.flights() - budget_start > NET_SOLVE_FLIGHTS {
                 return Ok(None);
             }
-            let Some((e, kn)) = self.speed_root_near(m, x, w, vg, k)? else {
+            let Some((e, kn)) = self.speed_root_near(m, x, w, vg, k, None)? else {
                 // No speed in the bounds lands this elevation on the target: the landing
                 // curve ends below it, where the slowest speed lands on the target, and
                 // that end clears the net most.

@@ -170,7 +170,13 @@ impl<P: ShotProblem> Fast<'_, P> {
 
     /// The speed that lands elevation `a` on the target at spin `w`: secant steps from the
     /// guess `v0` (with slope `k` m per m/s when known), falling back to the bracketing
-    /// [`Fast::speed_root`]. Range grows with speed, so the root is unique.
+    /// [`Fast::speed_root`]. Range grows with speed, so the root is unique. With `below`
+    /// (m, under the cord), a flight that lands long and clears the net by less than `below`
+    /// ends the search early: the root, slower at the same elevation, crosses the net lower
+    /// still. (The height at a fixed distance grows with speed: the drop to it is gravity's
+    /// and the drag's over a shorter time, and the spin's, a force growing as the speed
+    /// squared over a time shrinking as its inverse, about the same at every speed; checked
+    /// near and under the cord by `the_net_clearance_grows_with_speed_at_a_fixed_elevation`.)
     pub(super) fn speed_root_near(
         &mut self,
         m: Model,
@@ -178,6 +184,7 @@ impl<P: ShotProblem> Fast<'_, P> {
         w: f64,
         v0: f64,
         k: Option<f64>,
+        below: Option<f64>,
     ) -> R<Option<(Eval, f64)>> {
         let vb = self.bounds()[0];
         let target = self.p.target();
@@ -189,7 +196,8 @@ impl<P: ShotProblem> Fast<'_, P> {
                 .filter(|k| *k > 0.0)
                 .unwrap_or_else(|| 2.0 * e.distance / v0.max(1.0));
             for _ in 0..6 {
-                if math::abs(f) <= eps {
+                let settled = below.is_some_and(|b| f > 0.0 && e.clearance.is_some_and(|c| c < b));
+                if math::abs(f) <= eps || settled {
                     return Ok(Some((e, k)));
                 }
                 let xn = vb.clamp(x - f / k);
