@@ -947,7 +947,9 @@ mod tests {
                 }
             }
         }
-        std::eprintln!("net clearance against speed: {checked} consecutive pairs near or under the cord");
+        std::eprintln!(
+            "net clearance against speed: {checked} consecutive pairs near or under the cord"
+        );
         assert!(checked > 5_000, "{checked}");
     }
 

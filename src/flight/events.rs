@@ -113,18 +113,29 @@ impl Segment {
     /// The fraction of the step at which coordinate `axis` first reaches `level` moving in
     /// the direction `end − start`, if the ends lie on opposite sides (the end may touch).
     pub fn crossing(&self, axis: Axis, level: f64) -> Option<f64> {
+        self.crossing_within(axis, level, EXACT)
+    }
+
+    /// [`Segment::crossing`], its root search ending once a Newton step moves it by at most
+    /// `tol` (a fraction of the step; [`EXACT`] for machine precision).
+    pub(crate) fn crossing_within(&self, axis: Axis, level: f64, tol: f64) -> Option<f64> {
         let c = self.coeffs(axis);
         let f0 = c[0] - level;
         let f1 = c[0] + c[1] + c[2] + c[3] - level;
         if f0 == 0.0 || !((f0 > 0.0 && f1 <= 0.0) || (f0 < 0.0 && f1 >= 0.0)) {
             return None;
         }
-        Some(bracketed_root([f0, c[1], c[2], c[3]], f0 > 0.0))
+        Some(bracketed_root([f0, c[1], c[2], c[3]], f0 > 0.0, tol))
     }
 
     /// The fraction of the step at which the centre crosses the vertical plane
     /// `dir · p = level` (`dir` horizontal), or `None`.
     pub fn plane_crossing(&self, dir: DVec3, level: f64) -> Option<f64> {
+        self.plane_crossing_within(dir, level, EXACT)
+    }
+
+    /// [`Segment::plane_crossing`] to `tol` (as [`Segment::crossing_within`]).
+    pub(crate) fn plane_crossing_within(&self, dir: DVec3, level: f64, tol: f64) -> Option<f64> {
         let (p0, p1) = (dir.dot(self.start.pos), dir.dot(self.end.pos));
         let (m0, m1) = (
             dir.dot(self.start.vel) * self.h,
@@ -140,7 +151,7 @@ impl Segment {
             3.0 * (p1 - p0) - 2.0 * m0 - m1,
             2.0 * (p0 - p1) + m0 + m1,
         ];
-        Some(bracketed_root(c, f0 > 0.0))
+        Some(bracketed_root(c, f0 > 0.0, tol))
     }
 
     /// The first fraction of the step, after its start, at which the centre comes within
@@ -206,10 +217,15 @@ impl Segment {
     }
 }
 
+/// Root precision of the crossings: machine precision (a Newton step of at most 1e-15 of the
+/// step ends the search).
+pub(crate) const EXACT: f64 = 1e-15;
+
 /// Root in `[0, 1]` of `c0 + c1θ + c2θ² + c3θ³`, which is positive at 0 when `falling`
 /// (negative otherwise) and has the other sign (or zero) at 1. Newton's method safeguarded by
-/// bisection; at most 60 iterations.
-fn bracketed_root(c: [f64; 4], falling: bool) -> f64 {
+/// bisection, until a step moves it by at most `tol` or the bracket is 1e-15 wide; at most 60
+/// iterations.
+fn bracketed_root(c: [f64; 4], falling: bool, tol: f64) -> f64 {
     let eval = |t: f64| {
         let f = c[0] + t * (c[1] + t * (c[2] + t * c[3]));
         let df = c[1] + t * (2.0 * c[2] + t * 3.0 * c[3]);
@@ -236,10 +252,69 @@ fn bracketed_root(c: [f64; 4], falling: bool) -> f64 {
         } else {
             0.5 * (lo + hi)
         };
-        if crate::math::abs(next - t) <= 1e-15 || hi - lo <= 1e-15 {
+        if crate::math::abs(next - t) <= tol || hi - lo <= 1e-15 {
             return next;
         }
         t = next;
     }
     t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Axis, Segment, EXACT};
+    use crate::flight::{FlightConfig, Integrator, Launch};
+    use glam::DVec3;
+
+    /// A root to 1e-4 (the odds' difference flights) lands within 1e-8 of a step of the exact
+    /// one: Newton's step below the tolerance leaves about its square. Over the landing and
+    /// net-plane steps of drives, lobs, serves and slices on RK4 at 1/2 s.
+    #[test]
+    fn a_loose_root_is_within_the_square_of_its_tolerance() {
+        let flight = FlightConfig::default()
+            .build()
+            .unwrap()
+            .restepped(Integrator::Rk4, 0.5);
+        let mut checked = 0;
+        for (speed, deg, spin) in [
+            (30.0, 6.0, 300.0),
+            (18.0, 25.0, -80.0),
+            (45.0, -4.0, 100.0),
+            (20.0, 10.0, -150.0),
+            (12.0, 40.0, 0.0),
+        ] {
+            let launch = Launch {
+                origin: DVec3::new(0.3, 1.0, -11.885),
+                speed,
+                elevation: crate::units::deg_to_rad(deg),
+                azimuth: 0.05,
+                spin,
+                sidespin: 0.0,
+            };
+            let mut s = launch.state(flight.radius()).unwrap();
+            for _ in 0..20 {
+                let seg = Segment {
+                    start: s,
+                    end: crate::flight::Integrator::Rk4.step(&flight.forces, &s, 0.5),
+                    h: 0.5,
+                };
+                for (axis, level) in [(Axis::Y, flight.radius()), (Axis::Z, 0.0)] {
+                    if let Some(exact) = seg.crossing(axis, level) {
+                        let loose = seg.crossing_within(axis, level, 1e-4).unwrap();
+                        assert!(
+                            (loose - exact).abs() <= 1e-8,
+                            "{axis:?}: {loose} vs {exact}"
+                        );
+                        assert_eq!(seg.crossing_within(axis, level, EXACT), Some(exact));
+                        checked += 1;
+                    }
+                }
+                if seg.end.pos.y < flight.radius() {
+                    break;
+                }
+                s = seg.end;
+            }
+        }
+        assert!(checked >= 10, "{checked}");
+    }
 }

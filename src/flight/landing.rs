@@ -118,7 +118,9 @@ impl Flight {
             }
             if !quiet(&s.pos, &end.pos, r, net.is_none(), gates, heights) {
                 let seg = super::Segment { start: s, end, h };
-                if let Some(l) = searched(&seg, i, r, &mut net, gates, heights) {
+                if let Some(l) =
+                    searched(&seg, i, r, &mut net, gates, heights, self.root_tolerance())
+                {
                     return Ok(Some(l));
                 }
             }
@@ -165,7 +167,8 @@ impl Flight {
                         end,
                         h,
                     };
-                    if let Some(l) = searched(&seg, i, r, &mut net[k], gates, heights[k]) {
+                    let tol = self.root_tolerance();
+                    if let Some(l) = searched(&seg, i, r, &mut net[k], gates, heights[k], tol) {
                         (out[k], done[k]) = (Ok(Some(l)), true);
                         continue;
                     }
@@ -191,12 +194,13 @@ fn searched(
     net: &mut Option<NetPass>,
     gates: &[Gate],
     heights: &mut [Option<f64>],
+    tol: f64,
 ) -> Option<Landing> {
     let (h, t) = (seg.h, i as f64 * seg.h);
-    let ground = seg.crossing(Axis::Y, r);
+    let ground = seg.crossing_within(Axis::Y, r, tol);
     for (g, height) in gates.iter().zip(heights.iter_mut()) {
         if height.is_none() {
-            if let Some(th) = seg.plane_crossing(g.dir, g.level) {
+            if let Some(th) = seg.plane_crossing_within(g.dir, g.level, tol) {
                 if ground.is_none_or(|gr| th <= gr) {
                     *height = Some(seg.position(th).y);
                 }
@@ -204,7 +208,7 @@ fn searched(
         }
     }
     if net.is_none() {
-        if let Some(th) = seg.crossing(Axis::Z, 0.0) {
+        if let Some(th) = seg.crossing_within(Axis::Z, 0.0, tol) {
             // A net-plane crossing after the contact within this step does not count.
             if ground.is_none_or(|g| th <= g) {
                 *net = Some(NetPass {

@@ -128,6 +128,9 @@ pub struct Flight {
     forces: Forces,
     config: FlightConfig,
     step_limit: u32,
+    /// Precision of the landing and net roots, a fraction of the step (see
+    /// [`events::EXACT`]).
+    root_tol: f64,
 }
 
 impl Flight {
@@ -144,7 +147,22 @@ impl Flight {
             forces,
             config,
             step_limit,
+            root_tol: events::EXACT,
         }
+    }
+
+    /// This flight with its landing and net roots (in [`Flight::fly_to_ground_quad`] and
+    /// [`Flight::fly_to_ground_through`]) ending once a Newton step moves them by at most
+    /// `tol` of a step: a model whose flights are compared, not taken as they are (the
+    /// odds' differences).
+    pub(crate) fn with_root_tolerance(mut self, tol: f64) -> Flight {
+        self.root_tol = tol;
+        self
+    }
+
+    /// The precision of this flight's landing and net roots, a fraction of its step.
+    pub(crate) fn root_tolerance(&self) -> f64 {
+        self.root_tol
     }
 
     /// This flight's physics under `integrator` at `step` s (positive, finite; not bounded

@@ -47,6 +47,13 @@ pub use lattice::SAMPLES;
 /// `pIn` costs 10 % less than at 1/3 s.
 pub(crate) const DIFFERENCE_STEP: f64 = 1.0 / 2.0;
 
+/// Precision of the difference flights' landing and net roots, a fraction of their step:
+/// Newton's method ends once its step is below this, which leaves the root within about its
+/// square (1e-8 of the 1/2 s step: a fraction of a micrometre on a landing), not to the last
+/// bit as a flight that is taken as it is. One or two of the root's four iterations fewer:
+/// about 0.45 µs of each `pIn`, the same `pIn` digest.
+pub(crate) const DIFFERENCE_ROOTS: f64 = 1e-4;
+
 /// Largest standard deviation of each skill component (speed m/s, angles rad, spins rad/s).
 pub const MAX_SKILL: [f64; 5] = [20.0, 0.5, 0.5, 500.0, 500.0];
 
@@ -237,7 +244,8 @@ pub(super) fn p_in(
     // stays the outcome they spread around.
     let model = problem
         .search_model()
-        .restepped(crate::flight::Integrator::Rk4, DIFFERENCE_STEP);
+        .restepped(crate::flight::Integrator::Rk4, DIFFERENCE_STEP)
+        .with_root_tolerance(DIFFERENCE_ROOTS);
     // The azimuth turns the whole flight about the vertical through the contact (exactly so
     // in still air): the landing by a rotation (in the lattice), the clearance as the centre
     // flight's net pass turned (`turned_clearance`), no flights. A wind does not turn with
