@@ -43,10 +43,16 @@ fn broyden(jac: &mut [[f64; 2]; 2], sx: [f64; 2], y: [f64; 2]) {
 }
 
 impl<P: ShotProblem> Fast<'_, P> {
-    /// The frontier seed nearest spin `w` (within a tenth of the spin bounds), on the search
-    /// model only (the seeds' partials are its own).
+    /// How far in spin (rad/s) a neighbour's seed serves: a tenth of the spin bounds, and a
+    /// little.
+    fn seed_reach(&self) -> f64 {
+        0.1 * self.bounds()[2].width() + 1.0
+    }
+
+    /// The frontier seed nearest spin `w` (within [`Fast::seed_reach`]), on the search model
+    /// only (the seeds' partials are its own).
     pub(super) fn seed_near(&self, m: Model, w: f64) -> Option<Seed> {
-        let reach = 0.1 * self.bounds()[2].width() + 1.0;
+        let reach = self.seed_reach();
         if m != Model::Coarse {
             return None;
         }
@@ -256,10 +262,10 @@ impl<P: ShotProblem> Fast<'_, P> {
         Ok(())
     }
 
-    /// The neighbour's polish of a winner freeing the variables `p` frees, near in spin (as
-    /// [`Fast::seed_near`]).
+    /// The neighbour's polish of a winner freeing the variables `p` frees, near in spin
+    /// (within [`Fast::seed_reach`]).
     pub(super) fn polish_seed(&self, p: &Point) -> Option<Seed> {
-        let reach = 0.1 * self.bounds()[2].width() + 1.0;
+        let reach = self.seed_reach();
         self.seeds
             .iter()
             .find(|s| s.at == SeedAt::Polish(p.free) && math::abs(s.w - p.w) <= reach)

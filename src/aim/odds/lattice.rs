@@ -25,7 +25,8 @@ pub const SAMPLES: usize = LATTICE - 1;
 const KOROBOV: usize = 135;
 /// Half-points (the points `s = 1 … SAMPLES / 2`; their antipodes are the other half).
 const HALF: usize = SAMPLES / 2;
-/// Entries of the features table: four half-points each, the last one padded.
+/// Entries of the features table: four half-points each (the last one padded where `HALF`
+/// is not a multiple of four).
 const ENTRIES: usize = HALF.div_ceil(4);
 
 /// What judges a sample: the aimed shot's landing and clearance, the azimuth deviation, the
